@@ -1,0 +1,8 @@
+# The compiler libraries, bottom up. Each directory defines one library.
+add_subdirectory(support)   # csg_support: InternalError
+add_subdirectory(frontend)  # csg_frontend: source, diag, lexer, parser, loader, sema
+add_subdirectory(ir)        # csg_ir: ops, builder, printer, parser, verifier, interpreter
+add_subdirectory(passes)    # csg_passes: one pass per file + the pipeline
+add_subdirectory(sema)      # csg_sema: names and types
+add_subdirectory(lower)     # csg_lower: AST -> IR
+add_subdirectory(driver)    # csg_driver: file -> optimized IR, used by tools

@@ -1,0 +1,125 @@
+#include "compiler/driver/driver.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "compiler/ir/parser.hpp"
+#include "compiler/ir/verifier.hpp"
+#include "compiler/lower/lower.hpp"
+#include "compiler/passes/pipeline.hpp"
+#include "compiler/sema/sema.hpp"
+
+namespace csg::driver {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Byte offset of a 1-based line:col in text (clamped to the text).
+std::uint32_t offset_of(std::string_view text, std::uint32_t line, std::uint32_t col) {
+  std::size_t off = 0;
+  for (std::uint32_t l = 1; l < line && off < text.size(); ++off)
+    if (text[off] == '\n') ++l;
+  off += col > 0 ? col - 1 : 0;
+  return static_cast<std::uint32_t>(std::min(off, text.size()));
+}
+
+void optimize(Compilation& c, const CompileOptions& options) {
+  passes::PipelineOptions po;
+  po.dump_after_each = options.dump_after_each_pass;
+  passes::run_pipeline(*c.module, po);
+}
+
+void run_source_stages(Compilation& c, const CompileOptions& options) {
+  if (!c.program || !c.ok() || options.last_stage == Stage::Parse) return;
+  fe::check_program(*c.program, c.diags);
+  if (!c.ok() || options.last_stage == Stage::Check) return;
+  c.module = lower::lower_program(*c.program, c.diags);
+  if (!c.ok() || !c.module || options.last_stage == Stage::Lower) return;
+  optimize(c, options);
+}
+
+void read_ir(Compilation& c, fe::FileId file, const CompileOptions& options) {
+  const fe::SourceFile& src = c.sources.file(file);
+  auto parsed = ir::parse_module(std::string(src.text()));
+  auto span_at = [&](std::uint32_t line, std::uint32_t col) {
+    std::uint32_t off = offset_of(src.text(), line, col);
+    return fe::Span{file, off, off};
+  };
+  if (!parsed.errors.empty()) {
+    for (const auto& e : parsed.errors) c.diags.error(fe::DiagKind::IrSyntax, span_at(e.line, e.col), e.message);
+    return;
+  }
+  for (const auto& problem : ir::verify_module(*parsed.module))
+    c.diags.error(fe::DiagKind::IrInvalid, span_at(1, 1), problem);
+  if (!c.ok()) return;
+  c.module = std::move(parsed.module);
+  if (options.last_stage == Stage::Optimize) optimize(c, options);
+}
+
+}  // namespace
+
+std::unique_ptr<Compilation> compile_file(const std::string& path, const CompileOptions& options) {
+  auto c = std::make_unique<Compilation>();
+  if (ends_with(path, ".csgir")) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      fe::FileId f = c->sources.add(path, "");
+      c->diags.error(fe::DiagKind::FileNotFound, fe::Span{f, 0, 0}, "cannot open '" + path + "'");
+      return c;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    read_ir(*c, c->sources.add(path, ss.str()), options);
+    return c;
+  }
+  c->program = fe::load_program(path, c->sources, c->diags);
+  run_source_stages(*c, options);
+  return c;
+}
+
+std::unique_ptr<Compilation> compile_text(const std::string& name, std::string text,
+                                          const CompileOptions& options) {
+  auto c = std::make_unique<Compilation>();
+  if (ends_with(name, ".csgir")) {
+    read_ir(*c, c->sources.add(name, std::move(text)), options);
+    return c;
+  }
+  c->program = fe::load_program_text(name, std::move(text), c->sources, c->diags);
+  run_source_stages(*c, options);
+  return c;
+}
+
+std::unique_ptr<Compilation> compile_expression(std::string text, const CompileOptions& options) {
+  auto c = std::make_unique<Compilation>();
+  c->program = fe::load_expression(std::move(text), c->sources, c->diags);
+  run_source_stages(*c, options);
+  return c;
+}
+
+const ir::Function* select_scene(Compilation& c, const std::string& name) {
+  const ir::Module& m = *c.module;
+  fe::Span where{0, 0, 0};
+  if (!name.empty()) {
+    if (const ir::Function* f = m.find_scene(name)) return f;
+    std::string known;
+    for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
+    c.diags.error(fe::DiagKind::UnknownScene, where,
+                  "no scene named '" + name + "' (scenes: " + (known.empty() ? "none" : known) + ")");
+    return nullptr;
+  }
+  if (const ir::Function* f = m.find_scene("main")) return f;
+  if (m.scenes.size() == 1) return &m.scenes.front();
+  if (m.scenes.empty()) {
+    c.diags.error(fe::DiagKind::NoScene, where, "the file declares no scene");
+    return nullptr;
+  }
+  std::string known;
+  for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
+  c.diags.error(fe::DiagKind::AmbiguousScene, where,
+                "several scenes and none named 'main': pick one with --scene (" + known + ")");
+  return nullptr;
+}
+
+}  // namespace csg::driver

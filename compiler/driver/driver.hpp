@@ -1,0 +1,42 @@
+#pragma once
+// One compilation from a file (or an expression) to optimized IR: the thin
+// layer every tool calls. Stages run in order and stop at the first stage
+// that reported a user error.
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "compiler/frontend/diag.hpp"
+#include "compiler/frontend/loader.hpp"
+#include "compiler/frontend/source.hpp"
+#include "compiler/ir/ir.hpp"
+
+namespace csg::driver {
+
+enum class Stage { Parse, Check, Lower, Optimize };
+
+struct CompileOptions {
+  Stage last_stage = Stage::Optimize;
+  std::ostream* dump_after_each_pass = nullptr;  // `--dump-passes`
+};
+
+struct Compilation {
+  fe::SourceManager sources;
+  fe::DiagEngine diags{sources};
+  std::optional<fe::Program> program;  // set after Parse (absent for .csgir input)
+  std::optional<ir::Module> module;    // set after Lower (or reading .csgir)
+  bool ok() const { return !diags.has_errors(); }
+};
+
+// A path ending in ".csgir" is read as IR text (parsed, verified, optimized).
+std::unique_ptr<Compilation> compile_file(const std::string& path, const CompileOptions& options);
+std::unique_ptr<Compilation> compile_text(const std::string& name, std::string text,
+                                          const CompileOptions& options);
+std::unique_ptr<Compilation> compile_expression(std::string text, const CompileOptions& options);
+
+// Picks the scene: the named one; else "main"; else the only one. Reports
+// unknown-scene / ambiguous-scene into c.diags (located at the file start).
+const ir::Function* select_scene(Compilation& c, const std::string& name);
+
+}  // namespace csg::driver

@@ -1,0 +1,158 @@
+#pragma once
+// The syntax tree the parser builds and the typechecker annotates. Nodes own
+// their children; every node has the Span it came from. Sema fills Expr::type.
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "compiler/frontend/source.hpp"
+
+namespace csg::fe {
+
+enum class Type : unsigned char { Error, Num, Bool, Vec2, Vec3, Vec4, Shape, Material };
+const char* type_name(Type t);  // "num", "vec3", ... ("<error>" for Error)
+
+enum class UnaryOp : unsigned char { Neg, Not };
+enum class BinaryOp : unsigned char {
+  Add, Sub, Mul, Div, Pow,          // arithmetic
+  Lt, Le, Gt, Ge, Eq, Ne, In,       // comparisons; `a in F` is the level set F = a
+  And, Or,                          // logic
+  Union, Intersect, Difference,     // | & '\'
+};
+const char* unary_op_spelling(UnaryOp op);    // "-", "not"
+const char* binary_op_spelling(BinaryOp op);  // "+", "in", "|", ...
+
+enum class ExprKind : unsigned char {
+  Number, Bool, Name, Unary, Binary, Call, Member, If, Block, ShapeLit,
+};
+
+struct Expr {
+  ExprKind kind;
+  Span span;
+  Type type = Type::Error;  // set by sema
+  explicit Expr(ExprKind k, Span s) : kind(k), span(s) {}
+  virtual ~Expr() = default;
+  Expr(const Expr&) = delete;
+  Expr& operator=(const Expr&) = delete;
+};
+using ExprPtr = std::unique_ptr<Expr>;
+
+struct NumberExpr : Expr {
+  double value;
+  NumberExpr(Span s, double v) : Expr(ExprKind::Number, s), value(v) {}
+};
+struct BoolExpr : Expr {
+  bool value;
+  BoolExpr(Span s, bool v) : Expr(ExprKind::Bool, s), value(v) {}
+};
+struct NameExpr : Expr {
+  std::string name;
+  NameExpr(Span s, std::string n) : Expr(ExprKind::Name, s), name(std::move(n)) {}
+};
+struct UnaryExpr : Expr {
+  UnaryOp op;
+  ExprPtr operand;
+  UnaryExpr(Span s, UnaryOp o, ExprPtr e) : Expr(ExprKind::Unary, s), op(o), operand(std::move(e)) {}
+};
+struct BinaryExpr : Expr {
+  BinaryOp op;
+  Span op_span;
+  ExprPtr lhs, rhs;
+  BinaryExpr(Span s, BinaryOp o, Span os, ExprPtr l, ExprPtr r)
+      : Expr(ExprKind::Binary, s), op(o), op_span(os), lhs(std::move(l)), rhs(std::move(r)) {}
+};
+struct Arg {
+  std::optional<std::string> name;  // set for `name: expr`
+  Span name_span;
+  ExprPtr value;
+};
+struct CallExpr : Expr {
+  ExprPtr callee;  // a NameExpr for functions and built-ins; any shape expr for sampling s(q)
+  std::vector<Arg> args;
+  CallExpr(Span s, ExprPtr c, std::vector<Arg> a)
+      : Expr(ExprKind::Call, s), callee(std::move(c)), args(std::move(a)) {}
+};
+struct MemberExpr : Expr {
+  ExprPtr object;
+  std::string field;  // a component or swizzle: x, xy, zyx, ...
+  Span field_span;
+  MemberExpr(Span s, ExprPtr o, std::string f, Span fs)
+      : Expr(ExprKind::Member, s), object(std::move(o)), field(std::move(f)), field_span(fs) {}
+};
+struct IfExpr : Expr {
+  ExprPtr cond, then_expr, else_expr;
+  IfExpr(Span s, ExprPtr c, ExprPtr t, ExprPtr e)
+      : Expr(ExprKind::If, s), cond(std::move(c)), then_expr(std::move(t)), else_expr(std::move(e)) {}
+};
+
+struct LetDecl {
+  std::string name;
+  Span name_span;
+  Span span;                  // the whole `let ... ;`
+  std::optional<Type> annotated;
+  Span type_span;
+  ExprPtr value;
+};
+
+struct BlockExpr : Expr {
+  std::vector<LetDecl> lets;
+  ExprPtr result;
+  BlockExpr(Span s, std::vector<LetDecl> l, ExprPtr r)
+      : Expr(ExprKind::Block, s), lets(std::move(l)), result(std::move(r)) {}
+};
+// `shape { ... }`: body is a BlockExpr evaluated at the sampled point.
+struct ShapeLitExpr : Expr {
+  ExprPtr body;
+  ShapeLitExpr(Span s, ExprPtr b) : Expr(ExprKind::ShapeLit, s), body(std::move(b)) {}
+};
+
+// ---- items ----
+
+struct ImportItem {
+  Span span;
+  std::string module;  // "primitives" or "a.b" for `import a.b;`; empty when path is set
+  std::string path;    // for `import "file.csg";`
+  Span target_span;
+};
+struct ParamItem {
+  Span span;
+  std::string name;
+  Span name_span;
+  ExprPtr default_value, lo, hi;
+};
+struct FnParam {
+  std::string name;
+  Span name_span;
+  Type type = Type::Error;
+  Span type_span;
+  ExprPtr default_value;  // may be null
+};
+struct FnItem {
+  Span span;
+  std::string name;
+  Span name_span;
+  std::vector<FnParam> params;
+  std::optional<Type> return_type;
+  Span return_type_span;
+  ExprPtr body;  // `= expr;` or a BlockExpr
+};
+struct SceneItem {
+  Span span;
+  std::string name;
+  Span name_span;
+  ExprPtr bounds_lo, bounds_hi;  // both null when absent
+  ExprPtr value;
+};
+
+// A top-level item; the variant index is its kind.
+using Item = std::variant<ImportItem, ParamItem, LetDecl, FnItem, SceneItem>;
+
+// One parsed file. Imported modules are separate Modules (see loader.hpp).
+struct Module {
+  FileId file = 0;
+  std::vector<Item> items;
+};
+
+}  // namespace csg::fe

@@ -1,0 +1,76 @@
+#pragma once
+// The IR: one SSA DAG of scalar ops per scene, over x, y, z, t and params.
+// A scene function has two results: the field (f < 0 inside) and the
+// material id at the point (a number; material ids index Module::materials).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace csg::ir {
+
+enum class Op : std::uint8_t {
+#define OP(id, name, arity, result, operands, meaning) id,
+#include "compiler/ir/Ops.def"
+#undef OP
+};
+inline constexpr int kOpCount = 0
+#define OP(id, name, arity, result, operands, meaning) +1
+#include "compiler/ir/Ops.def"
+#undef OP
+    ;
+
+enum class ValueType : std::uint8_t { F, B };
+
+struct OpInfo {
+  const char* name;
+  int arity;
+  ValueType result;
+  const char* operands;  // one of 'F'/'B' per operand
+  const char* meaning;
+};
+const OpInfo& op_info(Op op);
+std::optional<Op> op_from_name(const std::string& name);
+
+using ValueId = std::uint32_t;  // index into Function::instrs
+
+struct Instr {
+  Op op;
+  std::uint32_t args[3] = {0, 0, 0};  // ValueIds of the operands (arity of them)
+  double imm = 0;                     // Const
+  std::int64_t iimm = 0;              // Pown exponent, Param index, BConst value
+};
+
+struct ParamInfo {
+  std::string name;
+  double default_value = 0;
+  double lo = 0, hi = 0;
+};
+
+struct MaterialInfo {
+  std::string name;  // "default" for id 0
+  double color[3] = {0.8, 0.8, 0.8};
+  double specular = 0.5;
+  double shininess = 32;
+  double reflect = 0;
+  double transparency = 0;
+};
+
+struct Function {
+  std::string name;  // the scene name
+  double bounds_lo[3] = {-2, -2, -2};
+  double bounds_hi[3] = {2, 2, 2};
+  // Operands precede their users (instrs are in a topological order).
+  std::vector<Instr> instrs;
+  ValueId field = 0;
+  ValueId material = 0;
+};
+
+struct Module {
+  std::vector<ParamInfo> params;        // Param iimm indexes this
+  std::vector<MaterialInfo> materials;  // [0] is the default material
+  std::vector<Function> scenes;
+  const Function* find_scene(const std::string& name) const;
+};
+
+}  // namespace csg::ir

@@ -1,0 +1,168 @@
+// csgc eval: the reference interpreter from the command line, at points,
+// over boxes (interval arithmetic) and for gradients, one query or a batch.
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/driver.hpp"
+#include "tools/csgc/batch_input.hpp"
+#include "tools/csgc/commands.hpp"
+#include "tools/csgc/evaluator.hpp"
+
+namespace csg::cli {
+namespace {
+
+struct EvalArgs {
+  std::string file;
+  std::string expr;
+  std::string scene;
+  std::vector<double> point, box;
+  std::string points_file, boxes_file;
+  bool gradient = false;
+  bool material = false;
+  double t = 0;
+  std::vector<std::string> params;
+  std::string precision = "double";
+};
+
+void print_point_result(const Evaluator& ev, const EvalArgs& a, double x, double y, double z) {
+  if (a.gradient) {
+    Gradient g = ev.gradient(x, y, z);
+    std::printf("%.17g %.17g %.17g\n", g.dx, g.dy, g.dz);
+  } else if (a.material) {
+    std::printf("%.17g %s\n", ev.value(x, y, z), ev.material_name(x, y, z).c_str());
+  } else {
+    std::printf("%.17g\n", ev.value(x, y, z));
+  }
+}
+
+void print_box_result(const Evaluator& ev, const std::vector<double>& b) {
+  BoxResult r = ev.box(b[0], b[1], b[2], b[3], b[4], b[5]);
+  if (r.empty)
+    std::printf("empty\n");
+  else
+    std::printf("%.17g %.17g\n", r.lo, r.hi);
+}
+
+bool valid_box(const std::vector<double>& b, std::string& why) {
+  static const char* axis[] = {"x", "y", "z"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(b[2 * i] <= b[2 * i + 1])) {
+      why = std::string("box ") + axis[i] + " range [" + std::to_string(b[2 * i]) + ", " +
+            std::to_string(b[2 * i + 1]) + "] is empty or NaN (want LO <= HI)";
+      return false;
+    }
+  }
+  return true;
+}
+
+int run_batch(const Evaluator& ev, const EvalArgs& a, const std::string& path, bool boxes) {
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  std::string name = "<stdin>";
+  if (path != "-") {
+    file.open(path);
+    if (!file) {
+      std::cerr << "csgc: error: cannot open '" << path << "'\n";
+      return kUserError;
+    }
+    in = &file;
+    name = path;
+  }
+  BatchReader reader(*in, name, boxes ? 6 : 3);
+  while (auto q = reader.next()) {
+    if (boxes) {
+      std::string why;
+      if (!valid_box(*q, why)) {
+        std::fflush(stdout);
+        std::cerr << name << ": error: " << why << "\n";
+        return kUserError;
+      }
+      print_box_result(ev, *q);
+    } else {
+      print_point_result(ev, a, (*q)[0], (*q)[1], (*q)[2]);
+    }
+  }
+  std::fflush(stdout);
+  if (!reader.error().empty()) {
+    std::cerr << reader.error() << "\n";
+    return kUserError;
+  }
+  return kOk;
+}
+
+int run_eval(const EvalArgs& a) {
+  int modes = !a.point.empty() + !a.box.empty() + !a.points_file.empty() + !a.boxes_file.empty();
+  if (modes != 1) {
+    std::cerr << "csgc: error: eval needs exactly one of --point, --box, --points, --boxes\n";
+    return kUsageError;
+  }
+  if (a.file.empty() == a.expr.empty()) {
+    std::cerr << "csgc: error: eval needs a FILE or --expr EXPRESSION (not both)\n";
+    return kUsageError;
+  }
+  if (a.gradient && (!a.box.empty() || !a.boxes_file.empty())) {
+    std::cerr << "csgc: error: --gradient works with --point and --points, not boxes\n";
+    return kUsageError;
+  }
+  driver::CompileOptions opts;
+  auto c = a.expr.empty() ? driver::compile_file(a.file, opts) : driver::compile_expression(a.expr, opts);
+  if (!c->ok()) {
+    c->diags.print(std::cerr);
+    return kUserError;
+  }
+  const ir::Function* scene = driver::select_scene(*c, a.scene);
+  if (!scene) {
+    c->diags.print(std::cerr);
+    return kUserError;
+  }
+  std::string error;
+  auto params = resolve_params(*c->module, a.params, error);
+  if (!params) {
+    std::cerr << "csgc: error: " << error << "\n";
+    return kUserError;
+  }
+  Evaluator ev(*c->module, *scene, a.precision == "float" ? Precision::Float : Precision::Double,
+               std::move(*params), a.t);
+  if (!a.point.empty()) {
+    print_point_result(ev, a, a.point[0], a.point[1], a.point[2]);
+    return kOk;
+  }
+  if (!a.box.empty()) {
+    std::string why;
+    if (!valid_box(a.box, why)) {
+      std::cerr << "csgc: error: " << why << "\n";
+      return kUserError;
+    }
+    print_box_result(ev, a.box);
+    return kOk;
+  }
+  return run_batch(ev, a, a.points_file.empty() ? a.boxes_file : a.points_file, !a.boxes_file.empty());
+}
+
+}  // namespace
+
+Runner add_eval_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Evaluate a scene at points, over boxes, or its gradient");
+  auto a = std::make_shared<EvalArgs>();
+  cmd->add_option("file", a->file, "The .csg (or .csgir) file");
+  cmd->add_option("--expr", a->expr, "Evaluate this expression over x, y, z (the stdlib is imported)");
+  cmd->add_option("--scene", a->scene, "The scene to evaluate (default: 'main', else the only one)");
+  cmd->add_option("--point", a->point, "Print the value at X Y Z (%.17g)")->expected(3);
+  cmd->add_option("--box", a->box, "Print the enclosure 'LO HI' over X0 X1 Y0 Y1 Z0 Z1")->expected(6);
+  cmd->add_option("--points", a->points_file, "Evaluate each 'X Y Z' line of this file ('-' = stdin)");
+  cmd->add_option("--boxes", a->boxes_file, "Enclose each 'X0 X1 Y0 Y1 Z0 Z1' line of this file ('-' = stdin)");
+  cmd->add_flag("--gradient", a->gradient, "Print the gradient 'DX DY DZ' instead of the value");
+  cmd->add_flag("--material", a->material, "Also print the material name at the point");
+  cmd->add_option("--t", a->t, "Time (the 4th coordinate)")->capture_default_str();
+  cmd->add_option("--param", a->params, "Set a parameter: NAME=VALUE (repeatable)");
+  cmd->add_option("--precision", a->precision, "Arithmetic: double or float")
+      ->check(CLI::IsMember({"double", "float"}))->capture_default_str();
+  return [a] { return run_eval(*a); };
+}
+
+}  // namespace csg::cli
