@@ -1,0 +1,89 @@
+// For every example scene: the interval enclosure over random boxes holds
+// the point values sampled inside them (double and float), and every example
+// compiles. This is the fidget-style check of the whole pipeline: front end,
+// lowering, passes and the interval interpreter together.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "compiler/ir/interpreter.hpp"
+#include "tests/examples/example_files.hpp"
+
+namespace csg::test {
+namespace {
+
+class EnclosureTest : public ::testing::TestWithParam<std::string> {};
+
+template <class T>
+void check_scene(const ir::Module& m, const ir::Function& fn, std::uint64_t seed) {
+  using I = ia::Interval<T>;
+  ir::PointEvaluator<T> point(fn);
+  ir::BoxEvaluator<T> box(fn);
+  std::vector<double> params = ir::default_params(m);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int failures = 0;
+  for (int b = 0; b < 150 && failures < 5; ++b) {
+    T lo[3], hi[3];
+    // Box sizes from a thousandth of the scene to all of it.
+    double frac = std::pow(10.0, -3.0 * unit(rng));
+    for (int a = 0; a < 3; ++a) {
+      double extent = fn.bounds_hi[a] - fn.bounds_lo[a];
+      double w = frac * extent;
+      double start = fn.bounds_lo[a] + unit(rng) * (extent - w);
+      lo[a] = static_cast<T>(start);
+      hi[a] = static_cast<T>(start + w);
+      if (hi[a] < lo[a]) hi[a] = lo[a];
+    }
+    T t = static_cast<T>(unit(rng) * 3);
+    I r = box.eval(I::of(lo[0], hi[0]), I::of(lo[1], hi[1]), I::of(lo[2], hi[2]), t, params);
+    for (int s = 0; s < 24; ++s) {
+      T q[3];
+      for (int a = 0; a < 3; ++a) {
+        // Corners first, then random interior points.
+        double u = s < 8 ? ((s >> a) & 1) : unit(rng);
+        q[a] = static_cast<T>(lo[a] + static_cast<T>(u) * (hi[a] - lo[a]));
+        if (q[a] > hi[a]) q[a] = hi[a];
+      }
+      T v = point.eval(q[0], q[1], q[2], t, params).field;
+      if (std::isnan(v)) continue;  // undefined there: no surface, nothing to enclose
+      bool inside = !r.is_empty() && r.lo <= v && v <= r.hi;
+      if (!inside) {
+        ++failures;
+        ADD_FAILURE() << fn.name << ": value " << v << " at (" << q[0] << ", " << q[1] << ", " << q[2]
+                      << ") t=" << t << " outside the enclosure [" << r.lo << ", " << r.hi << "] of box [" << lo[0]
+                      << ", " << hi[0] << "] x [" << lo[1] << ", " << hi[1] << "] x [" << lo[2] << ", " << hi[2]
+                      << "] (" << (sizeof(T) == 8 ? "double" : "float") << ")";
+      }
+    }
+  }
+}
+
+TEST_P(EnclosureTest, BoxesHoldSampledPoints) {
+  auto c = compile_or_fail(GetParam());
+  if (!c->ok()) return;
+  ASSERT_FALSE(c->module->scenes.empty()) << GetParam() << " has no scene";
+  std::uint64_t seed = std::hash<std::string>{}(GetParam());
+  for (const ir::Function& fn : c->module->scenes) {
+    check_scene<double>(*c->module, fn, seed);
+    check_scene<float>(*c->module, fn, seed + 1);
+  }
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, EnclosureTest, ::testing::ValuesIn(example_files()), test_name);
+
+TEST(Examples, ThereAreExamples) {
+  // Every primitive and scene of scenes.md ships (12 + 22), plus the tour.
+  EXPECT_GE(example_files().size(), 34u);
+}
+
+}  // namespace
+}  // namespace csg::test
