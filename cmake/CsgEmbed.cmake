@@ -9,12 +9,14 @@ function(csg_embed_files target)
     get_filename_component(a ${f} ABSOLUTE)
     list(APPEND abs_files ${a})
   endforeach()
+  # A list cannot cross the command line intact: join it with '|'.
+  string(REPLACE ";" "|" files_arg "${abs_files}")
   add_custom_command(OUTPUT ${out_cpp}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAMESPACE=${ARG_NAMESPACE}
-            -DBASE=${ARG_BASE} "-DFILES=${abs_files}"
+            -DBASE=${ARG_BASE} "-DFILES=${files_arg}"
             -P ${PROJECT_SOURCE_DIR}/cmake/CsgEmbedScript.cmake
     DEPENDS ${abs_files} ${PROJECT_SOURCE_DIR}/cmake/CsgEmbedScript.cmake
-    COMMENT "Embedding ${target} files")
+    COMMENT "Embedding ${target} files" VERBATIM)
   add_library(${target} STATIC ${out_cpp})
   target_link_libraries(${target} PRIVATE csg_defaults)
 endfunction()

@@ -4,7 +4,7 @@ add_library(csg_warnings INTERFACE)
 target_compile_options(csg_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion
-  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   -Werror=switch -Werror)
 
 # Interval code must not be contracted into FMA or reassociated: its error

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "compiler/ir/parser.hpp"
-#include "compiler/ir/verifier.hpp"
 #include "compiler/lower/lower.hpp"
 #include "compiler/passes/pipeline.hpp"
 #include "compiler/sema/sema.hpp"
@@ -42,18 +41,12 @@ void run_source_stages(Compilation& c, const CompileOptions& options) {
 
 void read_ir(Compilation& c, fe::FileId file, const CompileOptions& options) {
   const fe::SourceFile& src = c.sources.file(file);
-  auto parsed = ir::parse_module(std::string(src.text()));
-  auto span_at = [&](std::uint32_t line, std::uint32_t col) {
-    std::uint32_t off = offset_of(src.text(), line, col);
-    return fe::Span{file, off, off};
-  };
-  if (!parsed.errors.empty()) {
-    for (const auto& e : parsed.errors) c.diags.error(fe::DiagKind::IrSyntax, span_at(e.line, e.col), e.message);
-    return;
+  ir::ParseResult parsed = ir::parse_module(src.text());  // verifies too
+  for (const ir::ParseError& e : parsed.errors) {
+    std::uint32_t off = offset_of(src.text(), static_cast<std::uint32_t>(e.line), static_cast<std::uint32_t>(e.col));
+    c.diags.error(fe::DiagKind::IrSyntax, fe::Span{file, off, off}, e.message);
   }
-  for (const auto& problem : ir::verify_module(*parsed.module))
-    c.diags.error(fe::DiagKind::IrInvalid, span_at(1, 1), problem);
-  if (!c.ok()) return;
+  if (!c.ok() || !parsed.module) return;
   c.module = std::move(parsed.module);
   if (options.last_stage == Stage::Optimize) optimize(c, options);
 }

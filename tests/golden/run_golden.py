@@ -48,8 +48,9 @@ def check_fail(csgc, path, text, update):
     got = error_lines(err, path)
     want = re.findall(r"^// EXPECT: (.*)$", text, re.M)
     if update:
+        # At the end, so the lines they name do not move.
         body = [l for l in text.splitlines() if not l.startswith("// EXPECT: ")]
-        path.write_text("\n".join([f"// EXPECT: {g}" for g in got] + body) + "\n")
+        path.write_text("\n".join(body + [f"// EXPECT: {g}" for g in got]) + "\n")
         return []
     if not want:
         problems.append("no // EXPECT: lines")

@@ -34,7 +34,8 @@ int run_compile(const CompileArgs& a) {
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;
   if (a.emit == "ast") {
-    for (const auto& m : c->program->modules) fe::dump_module(out.stream(), m, c->sources);
+    // The main module only: imported modules have files of their own.
+    fe::dump_ast(out.stream(), c->program->modules.back(), c->sources);
   } else {
     ir::Module m = *c->module;
     if (!a.scene.empty()) {

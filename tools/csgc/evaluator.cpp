@@ -1,0 +1,121 @@
+#include "tools/csgc/evaluator.hpp"
+
+#include <cmath>
+
+#include "compiler/ir/interpreter.hpp"
+#include "compiler/ir/printer.hpp"
+#include "tools/csgc/batch_input.hpp"
+
+namespace csg::cli {
+
+std::optional<std::vector<double>> resolve_params(const ir::Module& m, const std::vector<std::string>& assignments,
+                                                  std::string& error) {
+  std::vector<double> values = ir::default_params(m);
+  for (const std::string& a : assignments) {
+    auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error = "--param '" + a + "': expected NAME=VALUE";
+      return std::nullopt;
+    }
+    std::string name = a.substr(0, eq);
+    auto value = parse_number(a.substr(eq + 1));
+    if (!value || !std::isfinite(*value)) {
+      error = "--param " + name + ": '" + a.substr(eq + 1) + "' is not a finite number";
+      return std::nullopt;
+    }
+    std::size_t i = 0;
+    while (i < m.params.size() && m.params[i].name != name) ++i;
+    if (i == m.params.size()) {
+      std::string known;
+      for (const auto& p : m.params) known += (known.empty() ? "" : ", ") + p.name;
+      error = "--param " + name + ": no such parameter (parameters: " + (known.empty() ? "none" : known) +
+              ") [unknown-param]";
+      return std::nullopt;
+    }
+    const ir::ParamInfo& p = m.params[i];
+    if (*value < p.lo || *value > p.hi) {
+      error = "--param " + name + "=" + a.substr(eq + 1) + ": outside the declared range [" + ir::format_number(p.lo) +
+              ", " + ir::format_number(p.hi) + "] [param-value-out-of-range]";
+      return std::nullopt;
+    }
+    values[i] = *value;
+  }
+  return values;
+}
+
+struct Evaluator::Impl {
+  const ir::Module& module;
+  Precision precision;
+  std::vector<double> params;
+  double t;
+  // The interpreters keep scratch buffers, so queries mutate them.
+  mutable ir::PointEvaluator<double> point_d;
+  mutable ir::PointEvaluator<float> point_f;
+  mutable ir::GradientEvaluator<double> grad_d;
+  mutable ir::GradientEvaluator<float> grad_f;
+  mutable ir::BoxEvaluator<double> box_d;
+  mutable ir::BoxEvaluator<float> box_f;
+
+  Impl(const ir::Module& m, const ir::Function& fn, Precision p, std::vector<double> ps, double time)
+      : module(m), precision(p), params(std::move(ps)), t(time), point_d(fn), point_f(fn), grad_d(fn), grad_f(fn),
+        box_d(fn), box_f(fn) {}
+
+  static float f(double v) { return static_cast<float>(v); }
+
+  ir::PointResult<double> point(double x, double y, double z) const {
+    if (precision == Precision::Double) return point_d.eval(x, y, z, t, params);
+    auto r = point_f.eval(f(x), f(y), f(z), f(t), params);
+    return {static_cast<double>(r.field), static_cast<double>(r.material)};
+  }
+};
+
+Evaluator::Evaluator(const ir::Module& m, const ir::Function& scene, Precision precision, std::vector<double> params,
+                     double t)
+    : impl_(std::make_unique<Impl>(m, scene, precision, std::move(params), t)) {}
+
+Evaluator::~Evaluator() = default;
+
+double Evaluator::value(double x, double y, double z) const { return impl_->point(x, y, z).field; }
+
+Gradient Evaluator::gradient(double x, double y, double z) const {
+  if (impl_->precision == Precision::Double) {
+    auto g = impl_->grad_d.eval(x, y, z, impl_->t, impl_->params);
+    return {g.dfdx, g.dfdy, g.dfdz};
+  }
+  auto g = impl_->grad_f.eval(Impl::f(x), Impl::f(y), Impl::f(z), Impl::f(impl_->t), impl_->params);
+  return {static_cast<double>(g.dfdx), static_cast<double>(g.dfdy), static_cast<double>(g.dfdz)};
+}
+
+namespace {
+template <class T> BoxResult to_box_result(const ia::Interval<T>& r) {
+  if (r.is_empty()) return {true, 0, 0};
+  return {false, static_cast<double>(r.lo), static_cast<double>(r.hi)};
+}
+// A double bound rounded outward to float, so the float box covers the double one.
+float down(double v) {
+  float f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? std::nextafter(f, -INFINITY) : f;
+}
+float up(double v) {
+  float f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? std::nextafter(f, INFINITY) : f;
+}
+}  // namespace
+
+BoxResult Evaluator::box(double x0, double x1, double y0, double y1, double z0, double z1) const {
+  if (impl_->precision == Precision::Double) {
+    using I = ia::Interval<double>;
+    return to_box_result(impl_->box_d.eval(I::of(x0, x1), I::of(y0, y1), I::of(z0, z1), impl_->t, impl_->params));
+  }
+  using I = ia::Interval<float>;
+  return to_box_result(impl_->box_f.eval(I::of(down(x0), up(x1)), I::of(down(y0), up(y1)), I::of(down(z0), up(z1)),
+                                         I::of(down(impl_->t), up(impl_->t)), impl_->params));
+}
+
+std::string Evaluator::material_name(double x, double y, double z) const {
+  double id = impl_->point(x, y, z).material;
+  if (!(id >= 0) || id >= static_cast<double>(impl_->module.materials.size())) return "default";
+  return impl_->module.materials[static_cast<std::size_t>(id)].name;
+}
+
+}  // namespace csg::cli
