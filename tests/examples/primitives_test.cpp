@@ -93,7 +93,7 @@ TEST_P(PrimitiveTest, MatchesTheFormula) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Table1, PrimitiveTest, ::testing::ValuesIn(kPrimitives),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace csg::test

@@ -1,0 +1,328 @@
+#include "compiler/ir/interpreter.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "compiler/ir/scalar_ops.hpp"
+#include "compiler/support/internal_error.hpp"
+
+namespace csg::ir {
+
+Tape compile_tape(const Function& fn) {
+  const std::size_t n = fn.instrs.size();
+  CSG_CHECK(fn.field < n && fn.material < n, "results out of range in scene " + fn.name);
+  std::vector<bool> live(n, false);
+  live[fn.field] = live[fn.material] = true;
+  for (std::size_t i = n; i-- > 0;) {
+    if (!live[i]) continue;
+    const Instr& in = fn.instrs[i];
+    CSG_CHECK(static_cast<int>(in.op) < kOpCount, "bad op in scene " + fn.name);
+    for (int k = 0; k < op_info(in.op).arity; ++k) {
+      const ValueId a = in.args[k];
+      CSG_CHECK(a < i, "operand not defined before use in scene " + fn.name);
+      live[a] = true;
+    }
+  }
+  Tape tape;
+  std::vector<std::uint32_t> slot(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!live[i]) continue;
+    const Instr& in = fn.instrs[i];
+    slot[i] = static_cast<std::uint32_t>(tape.steps.size());
+    tape.steps.push_back({in.op, slot[in.args[0]], slot[in.args[1]], slot[in.args[2]], in.imm, in.iimm});
+    if (in.op == Op::Param) {
+      CSG_CHECK(in.iimm >= 0, "negative param index");
+      tape.num_params = std::max(tape.num_params, static_cast<std::size_t>(in.iimm) + 1);
+    }
+  }
+  tape.field = slot[fn.field];
+  tape.material = slot[fn.material];
+  return tape;
+}
+
+std::vector<double> default_params(const Module& m) {
+  std::vector<double> out;
+  for (const ParamInfo& p : m.params) out.push_back(p.default_value);
+  return out;
+}
+
+namespace {
+void check_params(const Tape& tape, std::span<const double> params) {
+  if (params.size() < tape.num_params)
+    throw std::invalid_argument("the function reads " + std::to_string(tape.num_params) +
+                                " params, got " + std::to_string(params.size()));
+}
+}  // namespace
+
+// ---- points ----
+
+template <class T>
+PointEvaluator<T>::PointEvaluator(const Function& fn) : tape_(compile_tape(fn)), slots_(tape_.steps.size()) {}
+
+template <class T>
+PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const double> params) {
+  check_params(tape_, params);
+  T* v = slots_.data();
+  const auto truth = [](bool b) { return b ? T(1) : T(0); };
+  for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
+    const Tape::Step& s = tape_.steps[i];
+    const T a = v[s.a], b = v[s.b], c = v[s.c];
+    T r;
+    switch (s.op) {
+      case Op::Const: r = static_cast<T>(s.imm); break;
+      case Op::X: r = x; break;
+      case Op::Y: r = y; break;
+      case Op::Z: r = z; break;
+      case Op::T: r = t; break;
+      case Op::Param: r = static_cast<T>(params[static_cast<std::size_t>(s.iimm)]); break;
+      case Op::Add: r = a + b; break;
+      case Op::Sub: r = a - b; break;
+      case Op::Mul: r = a * b; break;
+      case Op::Div: r = a / b; break;
+      case Op::Neg: r = -a; break;
+      case Op::Recip: r = T(1) / a; break;
+      case Op::Sqr: r = a * a; break;
+      case Op::Pown: r = scalar::pown(a, s.iimm); break;
+      case Op::Pow: r = scalar::pow(a, b); break;
+      case Op::Sqrt: r = std::sqrt(a); break;
+      case Op::Cbrt: r = std::cbrt(a); break;
+      case Op::Exp: r = std::exp(a); break;
+      case Op::Log: r = std::log(a); break;
+      case Op::Sin: r = std::sin(a); break;
+      case Op::Cos: r = std::cos(a); break;
+      case Op::Tan: r = std::tan(a); break;
+      case Op::Atan2: r = scalar::atan2(a, b); break;
+      case Op::Abs: r = std::abs(a); break;
+      case Op::Sign: r = scalar::sign(a); break;
+      case Op::Min: r = scalar::min(a, b); break;
+      case Op::Max: r = scalar::max(a, b); break;
+      case Op::Floor: r = std::floor(a); break;
+      case Op::Fract: r = scalar::fract(a); break;
+      case Op::Mod: r = scalar::mod(a, b); break;
+      case Op::Lt: r = truth(a < b); break;
+      case Op::Le: r = truth(a <= b); break;
+      case Op::Gt: r = truth(a > b); break;
+      case Op::Ge: r = truth(a >= b); break;
+      case Op::Eq: r = truth(a == b); break;
+      case Op::Ne: r = truth(a != b); break;
+      case Op::BConst: r = truth(s.iimm != 0); break;
+      case Op::And: r = truth(a != 0 && b != 0); break;
+      case Op::Or: r = truth(a != 0 || b != 0); break;
+      case Op::Not: r = truth(a == 0); break;
+      case Op::Select: r = a != 0 ? b : c; break;
+    }
+    v[i] = r;
+  }
+  return {v[tape_.field], v[tape_.material]};
+}
+
+// ---- gradients (forward mode) ----
+
+template <class T>
+GradientEvaluator<T>::GradientEvaluator(const Function& fn) : tape_(compile_tape(fn)), slots_(tape_.steps.size()) {}
+
+template <class T>
+Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const double> params) {
+  check_params(tape_, params);
+  Dual* v = slots_.data();
+  // k * d, with 0 * anything = 0 so a constant operand's zero derivative
+  // does not turn into NaN where k is infinite.
+  const auto scale = [](const Dual& d, T k, T value) {
+    const auto m = [k](T e) { return e == T(0) ? T(0) : e * k; };
+    return Dual{value, m(d.dx), m(d.dy), m(d.dz)};
+  };
+  const auto sum = [](const Dual& p, const Dual& q, T value) {
+    return Dual{value, p.dx + q.dx, p.dy + q.dy, p.dz + q.dz};
+  };
+  const auto konst = [](T value) { return Dual{value, 0, 0, 0}; };
+  const auto truth = [](bool b) { return Dual{b ? T(1) : T(0), 0, 0, 0}; };
+  for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
+    const Tape::Step& s = tape_.steps[i];
+    const Dual a = v[s.a], b = v[s.b], c = v[s.c];
+    Dual r;
+    switch (s.op) {
+      case Op::Const: r = konst(static_cast<T>(s.imm)); break;
+      case Op::X: r = {x, 1, 0, 0}; break;
+      case Op::Y: r = {y, 0, 1, 0}; break;
+      case Op::Z: r = {z, 0, 0, 1}; break;
+      case Op::T: r = konst(t); break;
+      case Op::Param: r = konst(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
+      case Op::Add: r = sum(a, b, a.v + b.v); break;
+      case Op::Sub: r = sum(a, scale(b, T(-1), 0), a.v - b.v); break;
+      case Op::Mul: r = sum(scale(a, b.v, 0), scale(b, a.v, 0), a.v * b.v); break;
+      case Op::Div: {
+        const T q = a.v / b.v;
+        r = sum(scale(a, T(1) / b.v, 0), scale(b, -q / b.v, 0), q);
+        break;
+      }
+      case Op::Neg: r = scale(a, T(-1), -a.v); break;
+      case Op::Recip: r = scale(a, T(-1) / (a.v * a.v), T(1) / a.v); break;
+      case Op::Sqr: r = scale(a, T(2) * a.v, a.v * a.v); break;
+      case Op::Pown:
+        r = scale(a, s.iimm == 0 ? T(0) : static_cast<T>(s.iimm) * scalar::pown(a.v, s.iimm - 1),
+                  scalar::pown(a.v, s.iimm));
+        break;
+      case Op::Pow: {
+        // d(a^b) = b a^(b-1) da + a^b ln(a) db; each term only where its operand varies.
+        const T p = scalar::pow(a.v, b.v);
+        r = sum(scale(a, b.v * scalar::pow(a.v, b.v - T(1)), 0), scale(b, p * std::log(a.v), 0), p);
+        break;
+      }
+      case Op::Sqrt: {
+        const T q = std::sqrt(a.v);
+        r = scale(a, T(1) / (T(2) * q), q);
+        break;
+      }
+      case Op::Cbrt: {
+        const T q = std::cbrt(a.v);
+        r = scale(a, T(1) / (T(3) * q * q), q);
+        break;
+      }
+      case Op::Exp: {
+        const T e = std::exp(a.v);
+        r = scale(a, e, e);
+        break;
+      }
+      case Op::Log: r = scale(a, T(1) / a.v, std::log(a.v)); break;
+      case Op::Sin: r = scale(a, std::cos(a.v), std::sin(a.v)); break;
+      case Op::Cos: r = scale(a, -std::sin(a.v), std::cos(a.v)); break;
+      case Op::Tan: {
+        const T q = std::tan(a.v);
+        r = scale(a, T(1) + q * q, q);
+        break;
+      }
+      case Op::Atan2: {
+        // atan2(a, b): d = (b da - a db) / (a^2 + b^2)
+        const T den = a.v * a.v + b.v * b.v;
+        r = sum(scale(a, b.v / den, 0), scale(b, -a.v / den, 0), scalar::atan2(a.v, b.v));
+        break;
+      }
+      case Op::Abs: r = scale(a, a.v > 0 ? T(1) : a.v < 0 ? T(-1) : T(0), std::abs(a.v)); break;
+      case Op::Sign: r = konst(scalar::sign(a.v)); break;
+      case Op::Min: r = b.v < a.v ? b : a; r.v = scalar::min(a.v, b.v); break;
+      case Op::Max: r = b.v > a.v ? b : a; r.v = scalar::max(a.v, b.v); break;
+      case Op::Floor: r = konst(std::floor(a.v)); break;
+      case Op::Fract: r = a; r.v = scalar::fract(a.v); break;
+      case Op::Mod: r = sum(a, scale(b, -std::floor(a.v / b.v), 0), scalar::mod(a.v, b.v)); break;
+      case Op::Lt: r = truth(a.v < b.v); break;
+      case Op::Le: r = truth(a.v <= b.v); break;
+      case Op::Gt: r = truth(a.v > b.v); break;
+      case Op::Ge: r = truth(a.v >= b.v); break;
+      case Op::Eq: r = truth(a.v == b.v); break;
+      case Op::Ne: r = truth(a.v != b.v); break;
+      case Op::BConst: r = truth(s.iimm != 0); break;
+      case Op::And: r = truth(a.v != 0 && b.v != 0); break;
+      case Op::Or: r = truth(a.v != 0 || b.v != 0); break;
+      case Op::Not: r = truth(a.v == 0); break;
+      case Op::Select: r = a.v != 0 ? b : c; break;
+    }
+    v[i] = r;
+  }
+  const Dual& f = v[tape_.field];
+  return {f.dx, f.dy, f.dz, f.v};
+}
+
+// ---- boxes ----
+
+template <class T>
+BoxEvaluator<T>::BoxEvaluator(const Function& fn)
+    : tape_(compile_tape(fn)), num_(tape_.steps.size(), I::entire()), bool_(tape_.steps.size()) {}
+
+template <class T>
+typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<const double> params) {
+  check_params(tape_, params);
+  I* v = num_.data();
+  ia::Tri* bv = bool_.data();
+  const auto tri = [](bool b) { return b ? ia::Tri::True : ia::Tri::False; };
+  for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
+    const Tape::Step& s = tape_.steps[i];
+    const I a = v[s.a], b = v[s.b], c = v[s.c];
+    const ia::Tri p = bv[s.a], q = bv[s.b];
+    I r = I::empty();
+    ia::Tri rb = ia::Tri::False;
+    switch (s.op) {
+      case Op::Const: r = I::point(static_cast<T>(s.imm)); break;
+      case Op::X: r = x; break;
+      case Op::Y: r = y; break;
+      case Op::Z: r = z; break;
+      case Op::T: r = t; break;
+      case Op::Param: r = I::point(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
+      case Op::Add: r = ia::add(a, b); break;
+      case Op::Sub: r = ia::sub(a, b); break;
+      case Op::Mul: r = ia::mul(a, b); break;
+      case Op::Div: r = ia::div(a, b); break;
+      case Op::Neg: r = ia::neg(a); break;
+      case Op::Recip: r = ia::recip(a); break;
+      case Op::Sqr: r = ia::sqr(a); break;
+      case Op::Pown: r = ia::pown(a, static_cast<long>(s.iimm)); break;
+      case Op::Pow: r = ia::pow(a, b); break;
+      case Op::Sqrt: r = ia::sqrt(a); break;
+      case Op::Cbrt: r = ia::cbrt(a); break;
+      case Op::Exp: r = ia::exp(a); break;
+      case Op::Log: r = ia::log(a); break;
+      case Op::Sin: r = ia::sin(a); break;
+      case Op::Cos: r = ia::cos(a); break;
+      case Op::Tan: r = ia::tan(a); break;
+      case Op::Atan2: r = ia::atan2(a, b); break;
+      case Op::Abs: r = ia::abs(a); break;
+      case Op::Sign: r = ia::sign(a); break;
+      case Op::Min: r = ia::min(a, b); break;
+      case Op::Max: r = ia::max(a, b); break;
+      case Op::Floor: r = ia::floor(a); break;
+      case Op::Fract: r = ia::fract(a); break;
+      case Op::Mod: r = ia::mod(a, b); break;
+      case Op::Lt: rb = ia::lt(a, b); break;
+      case Op::Le: rb = ia::le(a, b); break;
+      case Op::Gt: rb = ia::gt(a, b); break;
+      case Op::Ge: rb = ia::ge(a, b); break;
+      case Op::Eq: rb = ia::eq(a, b); break;
+      case Op::Ne: rb = ia::ne(a, b); break;
+      case Op::BConst: rb = tri(s.iimm != 0); break;
+      case Op::And: rb = ia::tri_and(p, q); break;
+      case Op::Or: rb = ia::tri_or(p, q); break;
+      case Op::Not: rb = ia::tri_not(p); break;
+      case Op::Select: r = ia::select(p, b, c); break;
+    }
+    v[i] = r;
+    bv[i] = rb;
+  }
+  return v[tape_.field];
+}
+
+// ---- one-shot wrappers ----
+
+template <class T>
+PointResult<T> eval_point(const Function& fn, T x, T y, T z, T t, std::span<const double> params) {
+  return PointEvaluator<T>(fn).eval(x, y, z, t, params);
+}
+template <class T>
+Gradient<T> eval_gradient(const Function& fn, T x, T y, T z, T t, std::span<const double> params) {
+  return GradientEvaluator<T>(fn).eval(x, y, z, t, params);
+}
+template <class T>
+ia::Interval<T> eval_box(const Function& fn, ia::Interval<T> x, ia::Interval<T> y, ia::Interval<T> z,
+                         ia::Interval<T> t, std::span<const double> params) {
+  return BoxEvaluator<T>(fn).eval(x, y, z, t, params);
+}
+template <class T>
+ia::Interval<T> eval_box(const Function& fn, ia::Interval<T> x, ia::Interval<T> y, ia::Interval<T> z,
+                         T t, std::span<const double> params) {
+  return BoxEvaluator<T>(fn).eval(x, y, z, t, params);
+}
+
+#define CSG_INSTANTIATE(T)                                                                        \
+  template class PointEvaluator<T>;                                                               \
+  template class GradientEvaluator<T>;                                                            \
+  template class BoxEvaluator<T>;                                                                 \
+  template PointResult<T> eval_point<T>(const Function&, T, T, T, T, std::span<const double>);    \
+  template Gradient<T> eval_gradient<T>(const Function&, T, T, T, T, std::span<const double>);    \
+  template ia::Interval<T> eval_box<T>(const Function&, ia::Interval<T>, ia::Interval<T>,         \
+                                       ia::Interval<T>, ia::Interval<T>, std::span<const double>); \
+  template ia::Interval<T> eval_box<T>(const Function&, ia::Interval<T>, ia::Interval<T>,         \
+                                       ia::Interval<T>, T, std::span<const double>);
+CSG_INSTANTIATE(float)
+CSG_INSTANTIATE(double)
+#undef CSG_INSTANTIATE
+
+}  // namespace csg::ir

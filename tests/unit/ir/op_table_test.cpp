@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "compiler/ir/ir.hpp"
+
+namespace csg::ir {
+namespace {
+
+TEST(OpTable, EveryOpIsConsistent) {
+  std::set<std::string> names;
+  for (int i = 0; i < kOpCount; ++i) {
+    const Op op = static_cast<Op>(i);
+    const OpInfo& info = op_info(op);
+    ASSERT_NE(info.name, nullptr);
+    EXPECT_GT(std::strlen(info.name), 0u);
+    EXPECT_TRUE(names.insert(info.name).second) << "duplicate name " << info.name;
+    EXPECT_EQ(op_from_name(info.name), op) << info.name;
+    EXPECT_EQ(static_cast<std::size_t>(info.arity), std::strlen(info.operands)) << info.name;
+    for (const char* c = info.operands; *c; ++c) EXPECT_TRUE(*c == 'F' || *c == 'B') << info.name;
+    EXPECT_GT(std::strlen(info.meaning), 0u) << info.name;
+  }
+  EXPECT_EQ(op_from_name("no_such_op"), std::nullopt);
+  EXPECT_EQ(op_from_name(""), std::nullopt);
+}
+
+TEST(OpTable, OpNumbersAreStable) {
+  // Saved .csgir files and tapes rely on these; append new ops at the end.
+  EXPECT_EQ(static_cast<int>(Op::Const), 0);
+  EXPECT_EQ(static_cast<int>(Op::Pown), 13);
+  EXPECT_EQ(static_cast<int>(Op::Select), 40);
+}
+
+TEST(OpTable, EveryOpIsDocumented) {
+  std::ifstream in(CSG_DOCS_IR_MD);
+  ASSERT_TRUE(in) << "cannot read " << CSG_DOCS_IR_MD;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  for (int i = 0; i < kOpCount; ++i) {
+    const OpInfo& info = op_info(static_cast<Op>(i));
+    // The op table in docs/ir.md has one row per op: "| `name` | arity | ..."
+    EXPECT_NE(doc.find(std::string("| `") + info.name + "` |"), std::string::npos)
+        << "op '" << info.name << "' missing from docs/ir.md";
+  }
+}
+
+}  // namespace
+}  // namespace csg::ir
