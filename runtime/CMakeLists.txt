@@ -1,0 +1,5 @@
+# Runtime support shared by the interpreter and generated kernels.
+
+# Header-only interval arithmetic (csg/interval.hpp, csg/interval_simd.hpp).
+add_library(csg_runtime_headers INTERFACE)
+target_include_directories(csg_runtime_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

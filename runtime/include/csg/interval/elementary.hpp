@@ -1,0 +1,285 @@
+// Elementary functions: pown, pow, exp, log, sin, cos, tan, atan2, cbrt.
+// Every bound is computed in double and, for float intervals, converted
+// outward (float_down/float_up): the float result is then the tightest float
+// enclosure of a rigorous double one, and SIMD lanes can reuse it bit-exactly.
+#pragma once
+
+#include <cmath>
+
+#include "csg/interval/core.hpp"
+
+// libm is not correctly rounded; each libm result is widened by this many
+// double ulps. glibc documents <= 1-2 ulps for these functions on x86_64
+// (cbrt up to 4); the margin also covers ulps measured across a binade edge.
+#ifndef CSG_IA_LIBM_ULPS
+#define CSG_IA_LIBM_ULPS 4
+#endif
+#ifndef CSG_IA_CBRT_ULPS
+#define CSG_IA_CBRT_ULPS 8
+#endif
+
+namespace csg::ia {
+namespace detail {
+
+constexpr int kLibmUlps = CSG_IA_LIBM_ULPS;
+constexpr double kInfD = std::numeric_limits<double>::infinity();
+
+// Interval<T> from rigorous double bounds.
+template <class T> inline Interval<T> narrow(double lo, double hi) noexcept {
+  if constexpr (std::is_same_v<T, double>) {
+    return {lo, hi};
+  } else {
+    return {float_down(lo), float_up(hi)};
+  }
+}
+template <class T> inline Interval<T> narrow(Intervald x) noexcept {
+  return x.is_empty() ? Interval<T>::empty() : narrow<T>(x.lo, x.hi);
+}
+inline double clampd(double v, double lo, double hi) noexcept { return fmin2(fmax2(v, lo), hi); }
+
+// libm result r widened by n ulps, unless `exact` (a mathematically exact case).
+inline double lm_down(double r, bool exact, int n = kLibmUlps) noexcept { return exact ? r : step(r, -n); }
+inline double lm_up(double r, bool exact, int n = kLibmUlps) noexcept { return exact ? r : step(r, n); }
+
+// Enclosure [lo, hi] of x^n for x >= 0, n >= 1: square-and-multiply with each
+// product rounded to nearest and then stepped outward, so each chain is a
+// rigorous one-sided bound (relative error about (n-1) ulps, no dependency
+// problem). Overflow saturates at +inf / max, underflow at 0 / denorm_min.
+inline double pow_chain(double x, unsigned long n, bool up) noexcept {
+  if (x == 0.0 || x == 1.0 || std::isinf(x)) return x;  // exact
+  double acc = 1.0, base = x;
+  bool have = false;
+  for (;;) {
+    if (n & 1UL) {
+      if (!have) {
+        acc = base;
+        have = true;
+      } else {
+        acc = up ? next_up(acc * base) : fmax2(next_down(acc * base), 0.0);
+      }
+    }
+    n >>= 1;
+    if (n == 0) return acc;
+    base = up ? next_up(base * base) : fmax2(next_down(base * base), 0.0);
+  }
+}
+
+inline Intervald pown_pos(Intervald x, unsigned long n) noexcept {
+  const bool odd = (n & 1UL) != 0;
+  if (x.lo >= 0.0) return {pow_chain(x.lo, n, false), pow_chain(x.hi, n, true)};
+  if (x.hi <= 0.0) {
+    if (odd) return {-pow_chain(-x.lo, n, true), -pow_chain(-x.hi, n, false)};
+    return {pow_chain(-x.hi, n, false), pow_chain(-x.lo, n, true)};
+  }
+  if (odd) return {-pow_chain(-x.lo, n, true), pow_chain(x.hi, n, true)};
+  return {0.0, pow_chain(x.mag(), n, true)};
+}
+
+// Exact cases and known ranges (exp >= 1 on x >= 0, ...) are applied after
+// widening: they keep signs right and make results monotone across x = 0.
+inline Intervald exp_d(Intervald x) noexcept {
+  double lo = fmax2(lm_down(std::exp(x.lo), x.lo == 0.0 || std::isinf(x.lo)), 0.0);
+  double hi = lm_up(std::exp(x.hi), x.hi == 0.0 || std::isinf(x.hi));
+  if (x.lo >= 0.0) lo = fmax2(lo, 1.0);
+  if (x.hi <= 0.0) hi = fmin2(hi, 1.0);
+  return {lo, hi};
+}
+
+inline Intervald log_d(Intervald x) noexcept {
+  if (x.hi <= 0.0) return Intervald::empty();
+  double lo = x.lo <= 0.0 ? -kInfD : lm_down(std::log(x.lo), x.lo == 1.0 || std::isinf(x.lo));
+  double hi = lm_up(std::log(x.hi), x.hi == 1.0 || std::isinf(x.hi));
+  if (x.lo >= 1.0) lo = fmax2(lo, 0.0);
+  if (x.hi <= 1.0) hi = fmin2(hi, 0.0);
+  return {lo, hi};
+}
+
+inline Intervald cbrt_d(Intervald x) noexcept {
+  auto exact = [](double v) { return v == 0.0 || std::isinf(v); };
+  return {lm_down(std::cbrt(x.lo), exact(x.lo), CSG_IA_CBRT_ULPS),
+          lm_up(std::cbrt(x.hi), exact(x.hi), CSG_IA_CBRT_ULPS)};
+}
+
+// Quarter-period indices t = x * 2/pi enclosed outward: every critical point
+// k*pi/2 inside [a, b] has an integer k in [k0, k1] (more may be reported
+// when rounding is coarse, which only widens the result). Huge arguments make
+// k1 - k0 large, so callers fall back to the full range: no exact argument
+// reduction is needed for soundness.
+struct Quarters {
+  double k0, k1;
+  bool wide;  // four or more quarter periods: full range
+};
+inline Quarters quarters(double a, double b) noexcept {
+  constexpr double c = 0.63661977236758134308;  // 2/pi rounded to nearest
+  const double clo = next_down(c), chi = next_up(c);
+  const double tlo = next_down(a * (a >= 0.0 ? clo : chi));
+  const double thi = next_up(b * (b >= 0.0 ? chi : clo));
+  const double k0 = std::ceil(tlo), k1 = std::floor(thi);
+  return {k0, k1, !(k1 - k0 < 4.0)};
+}
+// k mod 4 in 0..3 for an integer-valued double |k| < 2^53.
+inline int mod4(double k) noexcept {
+  const int m = static_cast<int>(std::fmod(k, 4.0));
+  return m < 0 ? m + 4 : m;
+}
+
+// sin (phase 0) or cos (phase 1): cos(x) = sin(x + pi/2) is applied to the
+// critical-point index only, never to the argument.
+inline Intervald sincos_d(Intervald x, int phase) noexcept {
+  const Intervald full{-1.0, 1.0};
+  if (!std::isfinite(x.lo) || !std::isfinite(x.hi) || !(x.hi - x.lo < 6.25)) return full;
+  const Quarters q = quarters(x.lo, x.hi);
+  if (q.wide) return full;
+  auto f = [phase](double v) { return phase == 0 ? std::sin(v) : std::cos(v); };
+  auto exact = [](double v) { return v == 0.0; };  // sin(+-0) = +-0, cos(+-0) = 1
+  const double fa = f(x.lo), fb = f(x.hi);
+  double lo = fmin2(lm_down(fa, exact(x.lo)), lm_down(fb, exact(x.hi)));
+  double hi = fmax2(lm_up(fa, exact(x.lo)), lm_up(fb, exact(x.hi)));
+  for (double k = q.k0; k <= q.k1; k += 1.0) {
+    const int m = (mod4(k) + phase) % 4;  // sin peaks at k = 1, troughs at 3
+    if (m == 1) hi = 1.0;
+    if (m == 3) lo = -1.0;
+  }
+  if (phase == 0 && x.lo >= 0.0 && x.hi <= 3.0) {  // 0 <= sin x <= x on [0, 3] (3 < pi)
+    lo = fmax2(lo, 0.0);
+    hi = fmin2(hi, x.hi);
+  }
+  if (phase == 0 && x.hi <= 0.0 && x.lo >= -3.0) {
+    hi = fmin2(hi, 0.0);
+    lo = fmax2(lo, x.lo);
+  }
+  return {clampd(lo, -1.0, 1.0), clampd(hi, -1.0, 1.0)};
+}
+
+inline Intervald tan_d(Intervald x) noexcept {
+  if (!std::isfinite(x.lo) || !std::isfinite(x.hi) || !(x.hi - x.lo < 3.0)) return Intervald::entire();
+  const Quarters q = quarters(x.lo, x.hi);
+  if (q.wide) return Intervald::entire();
+  for (double k = q.k0; k <= q.k1; k += 1.0)
+    if (mod4(k) % 2 == 1) return Intervald::entire();  // a pole may be inside
+  double lo = lm_down(std::tan(x.lo), x.lo == 0.0), hi = lm_up(std::tan(x.hi), x.hi == 0.0);
+  if (x.lo >= 0.0 && x.hi <= 1.5) lo = fmax2(lo, x.lo);  // tan x >= x >= 0 on [0, pi/2)
+  if (x.hi <= 0.0 && x.lo >= -1.5) hi = fmin2(hi, x.hi);
+  return {lo, hi};
+}
+
+// Real power x^y on x >= 0 (x = 0 only with y > 0), IEEE 1788 pow. y*ln(x)
+// is bilinear in (ln x, y), so extremes lie at the corners; std::pow's
+// special cases (0^-y = inf, 1^inf = 1, inf^0 = 1, ...) are the corner limits.
+inline Intervald pow_d(Intervald x, Intervald y) noexcept {
+  if (x.hi < 0.0) return Intervald::empty();
+  const double a = fmax2(x.lo, 0.0), b = x.hi;
+  if (b == 0.0) return y.hi > 0.0 ? Intervald{0.0, 0.0} : Intervald::empty();
+  double lo = kInfD, hi = -kInfD;
+  const double xs[2] = {a, b}, ys[2] = {y.lo, y.hi};
+  for (double xv : xs) {
+    for (double yv : ys) {
+      const double r = std::pow(xv, yv);
+      const bool exact = yv == 0.0 || xv == 1.0 || xv == 0.0 || std::isinf(xv) || std::isinf(yv) || yv == 1.0;
+      const double rv = yv == 1.0 ? xv : r;
+      lo = fmin2(lo, lm_down(rv, exact));
+      hi = fmax2(hi, lm_up(rv, exact));
+    }
+  }
+  lo = fmax2(lo, 0.0);
+  // x^y >= 1 when (x >= 1, y >= 0) or (x <= 1, y <= 0); <= 1 in the other two.
+  if ((a >= 1.0 && y.lo >= 0.0) || (b <= 1.0 && y.hi <= 0.0)) lo = fmax2(lo, 1.0);
+  if ((a >= 1.0 && y.hi <= 0.0) || (b <= 1.0 && y.lo >= 0.0)) hi = fmin2(hi, 1.0);
+  return {lo, hi};
+}
+
+// Enclosure of pi: [pi_lo, pi_hi] with adjacent doubles.
+constexpr double kPiLo = 3.141592653589793116;  // 0x1.921fb54442d18p+1 < pi
+inline double pi_hi() noexcept { return next_up(kPiLo); }
+
+// atan2(y, x) over a box, IEEE 1788 (range (-pi, pi], (0,0) dropped).
+inline Intervald atan2_d(Intervald y, Intervald x) noexcept {
+  const double ph = pi_hi();
+  const Intervald full{-ph, ph};
+  auto at = [](double yv, double xv, bool up) {
+    const double r = std::atan2(yv, xv);
+    const bool exact = (yv == 0.0 && xv > 0.0);  // atan2(+-0, x > 0) = +-0
+    return up ? lm_up(r, exact) : lm_down(r, exact);
+  };
+  if (x.lo == 0.0 && x.hi == 0.0 && y.lo == 0.0 && y.hi == 0.0) return Intervald::empty();
+  const bool y0 = y.lo <= 0.0 && 0.0 <= y.hi;
+  if (y0 && x.lo <= 0.0 && 0.0 <= x.hi) {  // box holds the origin
+    if (x.lo < 0.0) return full;
+    // x in [0, x.hi]: angles within [-pi/2, pi/2], sign from y
+    return {y.lo < 0.0 ? -ph * 0.5 : 0.0, y.hi > 0.0 ? ph * 0.5 : 0.0};
+  }
+  if (y0 && x.hi < 0.0) {  // touches the branch cut on the negative x-axis
+    if (y.lo < 0.0) return full;
+    return {at(y.hi == 0.0 ? 0.0 : y.hi, x.hi, false), ph};  // y in [0, y.hi]: angles up to pi
+  }
+  // Continuous on the box; extremes at corners (signed zeros only occur for x > 0).
+  double lo = kInfD, hi = -kInfD;
+  const double xs[2] = {x.lo, x.hi}, ys[2] = {y.lo, y.hi};
+  for (double xv : xs) {
+    for (double yv : ys) {
+      const double yy = yv == 0.0 ? 0.0 : yv;  // -0 and +0 are the same real
+      lo = fmin2(lo, at(yy, xv, false));
+      hi = fmax2(hi, at(yy, xv, true));
+    }
+  }
+  // Quadrant ranges: keep signs and +-pi/2 exact at the edges.
+  const double h = ph * 0.5, hl = kPiLo * 0.5;
+  if (y.lo >= 0.0) lo = fmax2(lo, 0.0);
+  if (y.hi <= 0.0) hi = fmin2(hi, 0.0);
+  if (x.lo >= 0.0) {
+    lo = fmax2(lo, -h);
+    hi = fmin2(hi, h);
+  }
+  if (x.hi <= 0.0 && y.lo >= 0.0) lo = fmax2(lo, hl);
+  if (x.hi <= 0.0 && y.hi <= 0.0) hi = fmin2(hi, -hl);
+  return {fmax2(lo, -ph), fmin2(hi, ph)};
+}
+
+}  // namespace detail
+
+// x^n for integer n; pown(X, 0) = [1, 1] (also for X holding 0).
+template <class T> inline Interval<T> pown(Interval<T> x, long n) noexcept {
+  if (x.is_empty()) return x;
+  if (n == 0) return {T(1), T(1)};
+  if (n == 1) return x;
+  const Intervald xd{static_cast<double>(x.lo), static_cast<double>(x.hi)};
+  const unsigned long m = n < 0 ? 0UL - static_cast<unsigned long>(n) : static_cast<unsigned long>(n);
+  const Intervald p = detail::pown_pos(xd, m);
+  return detail::narrow<T>(n > 0 ? p : recip(p));
+}
+
+template <class T> inline Interval<T> pow(Interval<T> x, Interval<T> y) noexcept {
+  if (x.is_empty() || y.is_empty()) return Interval<T>::empty();
+  const Intervald xd{static_cast<double>(x.lo), static_cast<double>(x.hi)};
+  const Intervald yd{static_cast<double>(y.lo), static_cast<double>(y.hi)};
+  return detail::narrow<T>(detail::pow_d(xd, yd));
+}
+
+#define CSG_IA_UNARY_VIA_DOUBLE(name, core)                                              \
+  template <class T> inline Interval<T> name(Interval<T> x) noexcept {                   \
+    if (x.is_empty()) return x;                                                          \
+    return detail::narrow<T>(core(Intervald{static_cast<double>(x.lo), static_cast<double>(x.hi)})); \
+  }
+CSG_IA_UNARY_VIA_DOUBLE(exp, detail::exp_d)
+CSG_IA_UNARY_VIA_DOUBLE(log, detail::log_d)
+CSG_IA_UNARY_VIA_DOUBLE(cbrt, detail::cbrt_d)
+CSG_IA_UNARY_VIA_DOUBLE(tan, detail::tan_d)
+#undef CSG_IA_UNARY_VIA_DOUBLE
+
+template <class T> inline Interval<T> sin(Interval<T> x) noexcept {
+  if (x.is_empty()) return x;
+  return detail::narrow<T>(detail::sincos_d({static_cast<double>(x.lo), static_cast<double>(x.hi)}, 0));
+}
+template <class T> inline Interval<T> cos(Interval<T> x) noexcept {
+  if (x.is_empty()) return x;
+  return detail::narrow<T>(detail::sincos_d({static_cast<double>(x.lo), static_cast<double>(x.hi)}, 1));
+}
+
+template <class T> inline Interval<T> atan2(Interval<T> y, Interval<T> x) noexcept {
+  if (x.is_empty() || y.is_empty()) return Interval<T>::empty();
+  const Intervald yd{static_cast<double>(y.lo), static_cast<double>(y.hi)};
+  const Intervald xd{static_cast<double>(x.lo), static_cast<double>(x.hi)};
+  return detail::narrow<T>(detail::atan2_d(yd, xd));
+}
+
+}  // namespace csg::ia

@@ -1,0 +1,128 @@
+// Interval8f agrees with scalar Intervalf lane by lane, bit-exactly (signed
+// zeros included), on random batches with empty, point and infinite lanes.
+// Built twice: with -mavx2 (AVX2 backend) and with CSG_IA_SIMD_SCALAR.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "csg/interval_simd.hpp"
+#include "ia_test_support.hpp"
+
+namespace {
+
+namespace ia = csg::ia;
+using ia::Interval8f;
+using ia::Intervalf;
+using ia_test::same_bits;
+using ia_test::str;
+
+using Vec = std::function<Interval8f(Interval8f, Interval8f)>;
+using Sca = std::function<Intervalf(Intervalf, Intervalf)>;
+
+#define CSG_IA_OP2(name, expr) {name, [](Interval8f x, Interval8f y) { return expr; }, [](Intervalf x, Intervalf y) { return expr; }}
+#define CSG_IA_OP1(name, expr) CSG_IA_OP2(name, ((void)y, expr))
+
+struct Op {
+  const char* name;
+  Vec vec;
+  Sca sca;
+};
+
+const std::vector<Op>& ops() {
+  static const std::vector<Op> v = {
+      CSG_IA_OP2("add", x + y), CSG_IA_OP2("sub", x - y), CSG_IA_OP2("mul", x * y), CSG_IA_OP2("div", x / y),
+      CSG_IA_OP2("min", ia::min(x, y)), CSG_IA_OP2("max", ia::max(x, y)), CSG_IA_OP2("hull", ia::hull(x, y)),
+      CSG_IA_OP2("intersect", ia::intersect(x, y)), CSG_IA_OP2("pow", ia::pow(x, y)),
+      CSG_IA_OP2("atan2", ia::atan2(x, y)), CSG_IA_OP2("mod", ia::mod(x, y)), CSG_IA_OP2("clamp", ia::clamp(x, y, x)),
+      CSG_IA_OP1("neg", -x), CSG_IA_OP1("recip", ia::recip(x)), CSG_IA_OP1("sqr", ia::sqr(x)),
+      CSG_IA_OP1("sqrt", ia::sqrt(x)), CSG_IA_OP1("abs", ia::abs(x)), CSG_IA_OP1("floor", ia::floor(x)),
+      CSG_IA_OP1("ceil", ia::ceil(x)), CSG_IA_OP1("exp", ia::exp(x)), CSG_IA_OP1("log", ia::log(x)),
+      CSG_IA_OP1("sin", ia::sin(x)), CSG_IA_OP1("cos", ia::cos(x)), CSG_IA_OP1("tan", ia::tan(x)),
+      CSG_IA_OP1("cbrt", ia::cbrt(x)), CSG_IA_OP1("sign", ia::sign(x)), CSG_IA_OP1("fract", ia::fract(x)),
+      CSG_IA_OP1("pown5", ia::pown(x, 5)), CSG_IA_OP1("pown-2", ia::pown(x, -2)),
+  };
+  return v;
+}
+
+Intervalf lane_input(ia_test::Gen<float>& g) {
+  switch (g.pick(10)) {
+    case 0: return Intervalf::empty();
+    case 1: return Intervalf::point(0.0f);
+    case 2: return Intervalf::of(-0.0f, g.value() < 0 ? 0.0f : 1.0f);
+    default: return g.interval();
+  }
+}
+
+TEST(Simd, BackendIsTheOneRequested) {
+#if defined(CSG_IA_EXPECT_AVX2)
+  EXPECT_EQ(CSG_IA_SIMD_AVX2, 1);
+#else
+  EXPECT_EQ(CSG_IA_SIMD_AVX2, 0);
+#endif
+}
+
+TEST(Simd, AgreesWithScalarBitExactly) {
+  ia_test::Gen<float> g(4242);
+  for (const Op& op : ops()) {
+    int bad = 0;
+    for (int batch = 0; batch < 1500; ++batch) {
+      Intervalf xs[8], ys[8];
+      float xl[8], xh[8], yl[8], yh[8];
+      for (int i = 0; i < 8; ++i) {
+        xs[i] = lane_input(g);
+        ys[i] = g.pick(6) == 0 ? xs[i] : lane_input(g);
+        xl[i] = xs[i].lo;
+        xh[i] = xs[i].hi;
+        yl[i] = ys[i].lo;
+        yh[i] = ys[i].hi;
+      }
+      const Interval8f r = op.vec(Interval8f::load(xl, xh), Interval8f::load(yl, yh));
+      for (int i = 0; i < 8; ++i) {
+        const Intervalf want = op.sca(xs[i], ys[i]);
+        if (!same_bits(r.lane(i), want) && bad++ < 3)
+          ADD_FAILURE() << op.name << " lane " << i << " x=" << str(xs[i]) << " y=" << str(ys[i]) << " simd "
+                        << str(r.lane(i)) << " scalar " << str(want);
+      }
+    }
+    EXPECT_EQ(bad, 0) << op.name;
+  }
+}
+
+TEST(Simd, ComparisonsAndSelectAgree) {
+  ia_test::Gen<float> g(777);
+  int bad = 0;
+  for (int batch = 0; batch < 3000; ++batch) {
+    Interval8f x = Interval8f::empty(), y = Interval8f::empty();
+    Intervalf xs[8], ys[8];
+    for (int i = 0; i < 8; ++i) {
+      xs[i] = lane_input(g);
+      ys[i] = g.pick(4) == 0 ? xs[i] : lane_input(g);
+      x.set_lane(i, xs[i]);
+      y.set_lane(i, ys[i]);
+    }
+    const ia::Tri8 c[] = {ia::lt(x, y), ia::le(x, y), ia::gt(x, y), ia::ge(x, y), ia::eq(x, y), ia::ne(x, y),
+                          ia::tri_and(ia::lt(x, y), ia::ne(x, y)), ia::tri_or(ia::gt(x, y), ia::eq(x, y))};
+    const Interval8f s = ia::select(c[0], x, y);
+    for (int i = 0; i < 8; ++i) {
+      const ia::Tri w[] = {ia::lt(xs[i], ys[i]), ia::le(xs[i], ys[i]), ia::gt(xs[i], ys[i]), ia::ge(xs[i], ys[i]),
+                           ia::eq(xs[i], ys[i]), ia::ne(xs[i], ys[i]),
+                           ia::tri_and(ia::lt(xs[i], ys[i]), ia::ne(xs[i], ys[i])),
+                           ia::tri_or(ia::gt(xs[i], ys[i]), ia::eq(xs[i], ys[i]))};
+      for (int k = 0; k < 8; ++k) bad += c[k].lane(i) != w[k];
+      bad += !same_bits(s.lane(i), ia::select(w[0], xs[i], ys[i]));
+    }
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(Simd, Pown500Overflow) {
+  const Interval8f r = ia::pown(Interval8f::broadcast(Intervalf::of(-1.2f, 1.2f)), 500);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(r.lane(i).lo, 0.0f);
+    EXPECT_EQ(r.lane(i).hi, Intervalf::inf());
+  }
+}
+
+}  // namespace

@@ -1,0 +1,169 @@
+// IEEE 1788 (ITF1788) vectors: for every row of an op we implement, our
+// result must contain the expected (tightest) `out`, in binary64 and binary32.
+// Prints how many rows are also tight. A missing vector directory fails.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ia_test_support.hpp"
+
+#ifndef CSG_IA_VECTORS_DIR
+#error "CSG_IA_VECTORS_DIR must name the shared/ia-vectors directory"
+#endif
+
+namespace {
+
+namespace ia = csg::ia;
+using ia_test::str;
+
+struct Arg {
+  bool is_int = false;
+  long n = 0;
+  double lo = 0, hi = 0;
+  bool empty = false;
+};
+
+double parse_num(const std::string& s) {
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') throw std::runtime_error("bad number " + s);
+  return v;
+}
+
+bool parse_arg(const std::string& s, Arg& a) {
+  if (s == "empty") {
+    a.empty = true;
+    return true;
+  }
+  if (s.rfind("i:", 0) == 0) {
+    a.is_int = true;
+    a.n = std::strtol(s.c_str() + 2, nullptr, 10);
+    return true;
+  }
+  const auto comma = s.find(',');
+  if (comma == std::string::npos) return false;  // n:, b: and other encodings: not ours
+  a.lo = parse_num(s.substr(0, comma));
+  a.hi = parse_num(s.substr(comma + 1));
+  return true;
+}
+
+template <class T> ia::Interval<T> to_interval(const Arg& a) {
+  if (a.empty) return ia::Interval<T>::empty();
+  return {static_cast<T>(a.lo), static_cast<T>(a.hi)};  // exact: the files say so
+}
+
+template <class T> using I = ia::Interval<T>;
+template <class T> using Fn = std::function<I<T>(const std::vector<Arg>&)>;
+
+template <class T> std::map<std::string, Fn<T>> ops() {
+  using V = const std::vector<Arg>&;
+  auto x = [](V a, std::size_t i) { return to_interval<T>(a[i]); };
+  std::map<std::string, Fn<T>> m;
+  m["pos"] = [=](V a) { return x(a, 0); };
+  m["neg"] = [=](V a) { return ia::neg(x(a, 0)); };
+  m["add"] = [=](V a) { return ia::add(x(a, 0), x(a, 1)); };
+  m["sub"] = [=](V a) { return ia::sub(x(a, 0), x(a, 1)); };
+  m["mul"] = [=](V a) { return ia::mul(x(a, 0), x(a, 1)); };
+  m["div"] = [=](V a) { return ia::div(x(a, 0), x(a, 1)); };
+  m["recip"] = [=](V a) { return ia::recip(x(a, 0)); };
+  m["sqr"] = [=](V a) { return ia::sqr(x(a, 0)); };
+  m["sqrt"] = [=](V a) { return ia::sqrt(x(a, 0)); };
+  m["pown"] = [=](V a) { return ia::pown(x(a, 0), a[1].n); };
+  m["pow"] = [=](V a) { return ia::pow(x(a, 0), x(a, 1)); };
+  m["exp"] = [=](V a) { return ia::exp(x(a, 0)); };
+  m["log"] = [=](V a) { return ia::log(x(a, 0)); };
+  m["sin"] = [=](V a) { return ia::sin(x(a, 0)); };
+  m["cos"] = [=](V a) { return ia::cos(x(a, 0)); };
+  m["tan"] = [=](V a) { return ia::tan(x(a, 0)); };
+  m["atan2"] = [=](V a) { return ia::atan2(x(a, 0), x(a, 1)); };
+  m["abs"] = [=](V a) { return ia::abs(x(a, 0)); };
+  m["sign"] = [=](V a) { return ia::sign(x(a, 0)); };
+  m["min"] = [=](V a) { return ia::min(x(a, 0), x(a, 1)); };
+  m["max"] = [=](V a) { return ia::max(x(a, 0), x(a, 1)); };
+  m["floor"] = [=](V a) { return ia::floor(x(a, 0)); };
+  m["ceil"] = [=](V a) { return ia::ceil(x(a, 0)); };
+  m["intersection"] = [=](V a) { return ia::intersect(x(a, 0), x(a, 1)); };
+  m["convexHull"] = [=](V a) { return ia::hull(x(a, 0), x(a, 1)); };
+  return m;
+}
+
+struct Count {
+  int rows = 0, contained = 0, tight = 0;
+};
+
+template <class T> std::map<std::string, Count> run_file(const std::string& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << "cannot open " << file << " (expected shared/ beside the checkout)";
+  const auto table = ops<T>();
+  std::map<std::string, Count> counts;
+  std::string line;
+  bool header = false;
+  int failures = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      EXPECT_EQ(line.rfind("op\tnin\tin1", 0), 0u) << "unexpected header: " << line;
+      continue;
+    }
+    std::vector<std::string> col;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, '\t');) col.push_back(c);
+    if (col.size() < 6) continue;
+    const auto it = table.find(col[0]);
+    if (it == table.end()) continue;
+    const int nin = std::atoi(col[1].c_str());
+    std::vector<Arg> args(static_cast<std::size_t>(nin));
+    Arg out;
+    bool ok = parse_arg(col[5], out);
+    for (int i = 0; i < nin; ++i) ok = ok && parse_arg(col[static_cast<std::size_t>(2 + i)], args[static_cast<std::size_t>(i)]);
+    if (!ok) continue;
+    const I<T> want = to_interval<T>(out);
+    const I<T> got = it->second(args);
+    Count& c = counts[col[0]];
+    ++c.rows;
+    if (ia::subset(want, got)) {
+      ++c.contained;
+    } else if (failures++ < 20) {
+      ADD_FAILURE() << file << ": " << line << "\n  got " << str(got) << " want " << str(want);
+    }
+    if (want == got) ++c.tight;
+  }
+  return counts;
+}
+
+void report(const char* title, const std::map<std::string, Count>& c) {
+  std::printf("\n%s\n| op | rows | contained | tight |\n|---|---:|---:|---:|\n", title);
+  Count total;
+  for (const auto& [op, n] : c) {
+    std::printf("| %s | %d | %d | %d (%.0f%%) |\n", op.c_str(), n.rows, n.contained, n.tight,
+                100.0 * n.tight / (n.rows > 0 ? n.rows : 1));
+    total.rows += n.rows;
+    total.contained += n.contained;
+    total.tight += n.tight;
+  }
+  std::printf("| **all** | %d | %d | %d (%.0f%%) |\n", total.rows, total.contained, total.tight,
+              100.0 * total.tight / (total.rows > 0 ? total.rows : 1));
+}
+
+template <class T> void run(const char* file, const char* title, std::size_t min_ops) {
+  const std::string path = std::string(CSG_IA_VECTORS_DIR) + "/" + file;
+  const auto counts = run_file<T>(path);
+  report(title, counts);
+  EXPECT_GE(counts.size(), min_ops) << "too few ops found in " << path;
+  for (const auto& [op, n] : counts) EXPECT_EQ(n.contained, n.rows) << op;
+}
+
+TEST(Ieee1788Vectors, Binary64) { run<double>("binary64.tsv", "binary64 (Intervald)", 24); }
+TEST(Ieee1788Vectors, Binary32) { run<float>("binary32.tsv", "binary32 (Intervalf)", 20); }
+
+}  // namespace
