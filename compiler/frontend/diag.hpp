@@ -53,6 +53,7 @@ class DiagEngine {
   std::size_t max_errors_;
   bool limit_reached_ = false;
   std::vector<Diagnostic> diags_;
+  Diagnostic dropped_{};  // returned for errors past the limit, so callers can still add notes
 };
 
 }  // namespace csg::fe

@@ -1,0 +1,252 @@
+#include "compiler/frontend/loader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "compiler/frontend/parser.hpp"
+
+// The table csg_embed_files generates from stdlib/*.csg (see cmake/CsgEmbedScript.cmake).
+namespace csg_stdlib {
+struct EmbeddedFile {
+  const char* name;
+  const unsigned char* data;
+  std::size_t size;
+};
+extern const EmbeddedFile kFiles[];
+extern const std::size_t kFileCount;
+}  // namespace csg_stdlib
+
+namespace csg::fe {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kStdlibPrefix = "<stdlib>/";
+constexpr std::size_t kMaxImportDepth = 200;
+constexpr std::uintmax_t kMaxFileSize = std::uintmax_t{1} << 30;
+
+const csg_stdlib::EmbeddedFile* find_embedded(std::string_view rel) {
+  for (std::size_t i = 0; i < csg_stdlib::kFileCount; ++i) {
+    if (rel == csg_stdlib::kFiles[i].name) return &csg_stdlib::kFiles[i];
+  }
+  return nullptr;
+}
+
+std::string embedded_text(const csg_stdlib::EmbeddedFile& f) {
+  return std::string(reinterpret_cast<const char*>(f.data), f.size);
+}
+
+// Reads a whole file; on failure returns nullopt and sets why.
+std::optional<std::string> read_file(const fs::path& path, std::string* why) {
+  std::error_code ec;
+  auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) {
+    *why = "no such file";
+    return std::nullopt;
+  }
+  if (fs::is_directory(st)) {
+    *why = "it is a directory";
+    return std::nullopt;
+  }
+  if (fs::is_regular_file(st) && fs::file_size(path, ec) > kMaxFileSize) {
+    *why = "it is larger than 1 GiB";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *why = "it cannot be read";
+    return std::nullopt;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) {
+    *why = "it cannot be read";
+    return std::nullopt;
+  }
+  return std::move(ss).str();
+}
+
+std::string canonical_key(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal().string() : c.string();
+}
+
+class Loader {
+ public:
+  Loader(SourceManager& sources, DiagEngine& diags) : sources_(sources), diags_(diags) {}
+
+  Program finish_main(FileId file, const std::string& key, Module m) {
+    add_module(file, key, std::move(m));
+    return std::move(program_);
+  }
+
+ private:
+  struct Frame {
+    std::string key;
+    std::string display;
+    Span import_span;  // the import in this module that leads to the next frame
+  };
+
+  // Loads m's imports (depth first), then appends m; returns its index.
+  std::size_t add_module(FileId file, const std::string& key, Module m) {
+    stack_.push_back(Frame{key, sources_.file(file).name(), {}});
+    std::vector<std::size_t> deps;
+    for (const Item& item : m.items) {
+      if (diags_.limit_reached()) break;
+      const auto* imp = std::get_if<ImportItem>(&item);
+      if (imp == nullptr) continue;
+      stack_.back().import_span = imp->target_span;
+      if (auto idx = import(file, *imp)) {
+        if (std::find(deps.begin(), deps.end(), *idx) == deps.end()) deps.push_back(*idx);
+      }
+    }
+    stack_.pop_back();
+    std::size_t index = program_.modules.size();
+    program_.modules.push_back(std::move(m));
+    program_.imports.push_back(std::move(deps));
+    loaded_[key] = index;
+    return index;
+  }
+
+  std::optional<std::size_t> import(FileId importer, const ImportItem& imp) {
+    std::string key;
+    std::string display;
+    std::optional<std::string> text;
+    if (!resolve(importer, imp, &key, &display, &text)) return std::nullopt;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      if (stack_[i].key != key) continue;
+      std::string chain;
+      for (std::size_t j = i; j < stack_.size(); ++j) chain += stack_[j].display + " -> ";
+      chain += display;
+      Diagnostic& d = diags_.error(DiagKind::ImportCycle, imp.target_span,
+                                   fmt::format("import cycle: '{}' is already being imported", display));
+      d.notes.push_back(Note{stack_[i].import_span, "import chain: " + chain});
+      return std::nullopt;
+    }
+    if (auto it = loaded_.find(key); it != loaded_.end()) return it->second;
+    if (!text) text = read(key, display, imp);
+    if (!text) return std::nullopt;
+    if (stack_.size() >= kMaxImportDepth) {
+      diags_.error(DiagKind::NestingTooDeep, imp.target_span,
+                   fmt::format("imports are nested too deeply (more than {} files)", kMaxImportDepth));
+      return std::nullopt;
+    }
+    FileId file = sources_.add(display, std::move(*text));
+    Module m = parse_module(sources_, file, diags_);
+    return add_module(file, key, std::move(m));
+  }
+
+  // Finds what an import names. Stdlib text comes back in *text; files are read later.
+  bool resolve(FileId importer, const ImportItem& imp, std::string* key, std::string* display,
+               std::optional<std::string>* text) {
+    const std::string& importer_name = sources_.file(importer).name();
+    bool from_stdlib = importer_name.rfind(kStdlibPrefix, 0) == 0;
+    std::string rel;
+    if (!imp.module.empty()) {
+      rel = imp.module;
+      std::replace(rel.begin(), rel.end(), '.', '/');
+      rel += ".csg";
+    } else if (from_stdlib) {
+      rel = (fs::path(importer_name.substr(kStdlibPrefix.size())).parent_path() / imp.path).lexically_normal().string();
+    }
+    if (!imp.module.empty() || from_stdlib) {
+      *key = std::string(kStdlibPrefix) + rel;
+      *display = *key;
+      if (loaded_.count(*key) != 0 || on_stack(*key)) return true;
+      const auto* f = find_embedded(rel);
+      if (f == nullptr) {
+        if (imp.module.empty()) {
+          diags_.error(DiagKind::FileNotFound, imp.target_span,
+                       fmt::format("cannot open imported file '{}': no such stdlib file", imp.path));
+        } else {
+          std::string names;
+          for (const std::string& n : stdlib_module_names()) names += (names.empty() ? "" : ", ") + n;
+          diags_.error(DiagKind::UnknownModule, imp.target_span,
+                       fmt::format("unknown module '{}'; available modules: {}", imp.module,
+                                   names.empty() ? "(none)" : names));
+        }
+        return false;
+      }
+      *text = embedded_text(*f);
+      return true;
+    }
+    fs::path full = fs::path(importer_name).parent_path() / imp.path;
+    *key = canonical_key(full);
+    *display = full.lexically_normal().string();
+    return true;
+  }
+
+  bool on_stack(const std::string& key) const {
+    return std::any_of(stack_.begin(), stack_.end(), [&](const Frame& f) { return f.key == key; });
+  }
+
+  std::optional<std::string> read(const std::string& key, const std::string& display, const ImportItem& imp) {
+    std::string why;
+    auto text = read_file(key, &why);
+    if (!text) {
+      diags_.error(DiagKind::FileNotFound, imp.target_span,
+                   fmt::format("cannot open imported file '{}' (looked for '{}'): {}", imp.path, display, why));
+    }
+    return text;
+  }
+
+  SourceManager& sources_;
+  DiagEngine& diags_;
+  Program program_;
+  std::map<std::string, std::size_t> loaded_;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+std::optional<Program> load_program(const std::string& path, SourceManager& sources, DiagEngine& diags) {
+  std::string why;
+  auto text = read_file(path, &why);
+  if (!text) {
+    FileId file = sources.add(path, "");
+    diags.error(DiagKind::FileNotFound, Span{file, 0, 0}, fmt::format("cannot open file '{}': {}", path, why));
+    return std::nullopt;
+  }
+  return load_program_text(path, std::move(*text), sources, diags);
+}
+
+std::optional<Program> load_program_text(const std::string& name, std::string text, SourceManager& sources,
+                                         DiagEngine& diags) {
+  FileId file = sources.add(name, std::move(text));
+  Module m = parse_module(sources, file, diags);
+  return Loader(sources, diags).finish_main(file, canonical_key(name), std::move(m));
+}
+
+std::optional<Program> load_expression(std::string text, SourceManager& sources, DiagEngine& diags) {
+  FileId file = sources.add("<expr>", std::move(text));
+  Module m = parse_expression_module(sources, file, diags);
+  std::vector<Item> items;
+  for (const std::string& name : stdlib_module_names()) {
+    ImportItem imp;
+    imp.module = name;
+    imp.span = imp.target_span = Span{file, 0, 0};
+    items.emplace_back(std::move(imp));
+  }
+  for (Item& it : m.items) items.push_back(std::move(it));
+  m.items = std::move(items);
+  return Loader(sources, diags).finish_main(file, "<expr>", std::move(m));
+}
+
+std::vector<std::string> stdlib_module_names() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < csg_stdlib::kFileCount; ++i) {
+    std::string n = csg_stdlib::kFiles[i].name;
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".csg") == 0) n.resize(n.size() - 4);
+    std::replace(n.begin(), n.end(), '/', '.');
+    names.push_back(std::move(n));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace csg::fe
