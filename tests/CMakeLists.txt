@@ -4,6 +4,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(unit)
 add_subdirectory(golden)
+add_subdirectory(examples)
 add_subdirectory(fuzz)
 
 # Every malformed input gets a located error in under a second (3 s under
@@ -17,3 +18,13 @@ add_test(NAME malformed_catalogue
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
                  $<TARGET_FILE:csgc> ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${csg_malformed_limit})
 set_tests_properties(malformed_catalogue PROPERTIES LABELS malformed)
+
+# The catalogue's largest inputs (over 100 KB each) are generated, not committed.
+set(csg_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/malformed_generated)
+add_test(NAME malformed_generate
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/generate.py ${csg_generated_dir})
+set_tests_properties(malformed_generate PROPERTIES FIXTURES_SETUP malformed_large LABELS malformed)
+add_test(NAME malformed_generated
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
+                 $<TARGET_FILE:csgc> ${csg_generated_dir} ${csg_malformed_limit} --min-rows 3)
+set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_large LABELS malformed)

@@ -5,7 +5,8 @@ Each must: exit 1, print `FILE:LINE:COL: error: ... [kind]` for every kind
 the manifest names, never print "internal error", and finish in under a
 second (measured; the hard limit is 5 s so a slow machine reports a clear
 failure instead of hanging).
-Usage: run_catalogue.py CSGC MALFORMED_DIR [LIMIT_SECONDS]
+Usage: run_catalogue.py CSGC MALFORMED_DIR [LIMIT_SECONDS] [--min-rows N]
+(the committed catalogue must hold at least 40 inputs; --min-rows changes that)
 (sanitizer builds pass a larger limit: they run several times slower)
 """
 import pathlib
@@ -18,7 +19,13 @@ import time
 
 def main():
     csgc, root = sys.argv[1], pathlib.Path(sys.argv[2])
-    LIMIT_S = float(sys.argv[3]) if len(sys.argv) > 3 else 1.0
+    args = sys.argv[3:]
+    min_rows = 40
+    if "--min-rows" in args:
+        k = args.index("--min-rows")
+        min_rows = int(args[k + 1])
+        del args[k:k + 2]
+    LIMIT_S = float(args[0]) if args else 1.0
     rows = []
     for line in (root / "MANIFEST.tsv").read_text().splitlines():
         if not line.strip() or line.startswith("#"):
@@ -55,7 +62,7 @@ def main():
             print("    stderr: " + err[:2000].replace("\n", "\n            "))
         failed += bool(problems)
     print(f"{len(rows) - failed} passed, {failed} failed")
-    return 1 if failed or len(rows) < 40 else 0
+    return 1 if failed or len(rows) < min_rows else 0
 
 
 if __name__ == "__main__":

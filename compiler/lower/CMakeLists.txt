@@ -1,0 +1,9 @@
+# csg_lower: AST -> IR (inlining, closures, scalarized vectors, conditions).
+add_library(csg_lower STATIC
+  calls.cpp
+  closures.cpp
+  conditions.cpp
+  emitter.cpp
+  eval_expr.cpp
+  lower.cpp)
+target_link_libraries(csg_lower PUBLIC csg_sema csg_ir csg_support PRIVATE csg_defaults)

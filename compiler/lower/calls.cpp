@@ -1,0 +1,162 @@
+// Calls: user functions (inlined), sampling s(q), and the built-ins.
+#include <cmath>
+
+#include "compiler/lower/lowerer.hpp"
+#include "compiler/sema/binding.hpp"
+#include "compiler/support/internal_error.hpp"
+
+namespace csg::lower {
+
+using fe::Type;
+using ir::Op;
+using sema::Builtin;
+
+Value Lowerer::eval_call(const fe::CallExpr& e, const Ctx& ctx) {
+  if (e.callee->kind == fe::ExprKind::Name) {
+    const auto& name = static_cast<const fe::NameExpr&>(*e.callee).name;
+    if (!find_local(ctx.scope.locals, name) && !sema::find_point_name(name)) {
+      if (const sema::BuiltinInfo* b = sema::find_builtin(name)) return call_builtin(e, b->id, ctx);
+      sema::ProgramScopes::Lookup found = top_.find(ctx.scope.module, name);
+      CSG_CHECK(found.found.has_value(), "lowering: unresolved callee '" + name + "'");
+      if (std::holds_alternative<fe::FnItem>(top_.item(*found.found))) return call_function(e, *found.found, ctx);
+    }
+  }
+  return sample_call(e, ctx);
+}
+
+Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, const Ctx& ctx) {
+  const auto& fn = std::get<fe::FnItem>(top_.item(fn_ref));
+  std::vector<sema::FormalParam> formals;
+  for (const fe::FnParam& p : fn.params) formals.push_back({p.name, p.default_value != nullptr, std::nullopt});
+  sema::BoundArgs bound = sema::bind_arguments(formals, e.args, fn.name, e.span);
+  Ctx callee{Scope{nullptr, fn_ref.module}, ctx.point};
+  for (std::size_t p = 0; p < fn.params.size(); ++p) {
+    const fe::FnParam& param = fn.params[p];
+    Value v;
+    if (bound.arg_for_param[p] >= 0) {
+      // Shape arguments are closures over the argument expression.
+      v = eval_as(*e.args[static_cast<std::size_t>(bound.arg_for_param[p])].value, ctx, param.type);
+    } else {
+      CSG_CHECK(param.default_value != nullptr, "lowering: missing argument '" + param.name + "'");
+      v = eval_as(*param.default_value, callee, param.type);  // sees the earlier parameters
+    }
+    callee.scope.locals = bind(callee.scope.locals, param.name, v);
+  }
+  return eval_as(*fn.body, callee, fn.return_type ? *fn.return_type : fn.body->type);
+}
+
+Value Lowerer::sample_call(const fe::CallExpr& e, const Ctx& ctx) {
+  const ShapeNode* s = eval_shape(*e.callee, ctx);
+  Value q = eval_numeric(*e.args.at(0).value, ctx);
+  CSG_CHECK(q.n == 3, "lowering: sampling needs a vec3 point");
+  ShapeNode fixed;
+  fixed.kind = ShapeNode::Kind::Fixed;
+  fixed.fixed = sample(s, Point{q.c[0], q.c[1], q.c[2]});
+  return Value::of_shape(new_shape(fixed));
+}
+
+Value Lowerer::vector_constructor(const fe::CallExpr& e, int n, const Ctx& ctx) {
+  ValueId out[4];
+  int k = 0;
+  for (const fe::Arg& arg : e.args) {
+    Value v = eval_numeric(*arg.value, ctx);
+    for (int i = 0; i < v.n && k < 4; ++i) out[k++] = v.c[static_cast<std::size_t>(i)];
+  }
+  if (k == 1)
+    for (; k < n; ++k) out[k] = out[0];  // vec3(a) broadcasts
+  CSG_CHECK(k == n, "lowering: wrong vector size");
+  return Value::vector(out, n);
+}
+
+Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
+  const sema::BuiltinInfo& info = sema::builtin_info(id);
+  if (info.positional_only) return vector_constructor(e, sema::vector_constructor_size(id), ctx);
+  if (id == Builtin::Material) return Value::material(material_value(e, ctx));
+  std::vector<sema::FormalParam> formals;
+  for (const sema::BuiltinParam& p : info.params) formals.push_back({p.name, !p.required, std::nullopt});
+  sema::BoundArgs bound = sema::bind_arguments(formals, e.args, info.name, e.span);
+  auto arg = [&](std::size_t i) -> const fe::Expr& {
+    CSG_CHECK(bound.arg_for_param.at(i) >= 0, "lowering: missing built-in argument");
+    return *e.args[static_cast<std::size_t>(bound.arg_for_param[i])].value;
+  };
+  auto unary = [&](Op op) { return map_components(op, eval_numeric(arg(0), ctx)); };
+  auto binary = [&](Op op) {
+    Value a = eval_numeric(arg(0), ctx);
+    return componentwise(op, a, eval_numeric(arg(1), ctx));
+  };
+  auto shapes = [&](ShapeNode::Kind kind) {
+    const ShapeNode* a = eval_shape(arg(0), ctx);
+    return Value::of_shape(combine(kind, a, eval_shape(arg(1), ctx)));
+  };
+  switch (id) {
+    case Builtin::Sqrt: return unary(Op::Sqrt);
+    case Builtin::Cbrt: return unary(Op::Cbrt);
+    case Builtin::Exp: return unary(Op::Exp);
+    case Builtin::Log: return unary(Op::Log);
+    case Builtin::Sin: return unary(Op::Sin);
+    case Builtin::Cos: return unary(Op::Cos);
+    case Builtin::Tan: return unary(Op::Tan);
+    case Builtin::Abs: return unary(Op::Abs);
+    case Builtin::Sign: return unary(Op::Sign);
+    case Builtin::Floor: return unary(Op::Floor);
+    case Builtin::Fract: return unary(Op::Fract);
+    case Builtin::Atan2: return binary(Op::Atan2);
+    case Builtin::Pow: return binary(Op::Pow);
+    case Builtin::Mod: return binary(Op::Mod);
+    case Builtin::Min:
+      return e.type == Type::Shape ? shapes(ShapeNode::Kind::Union) : binary(Op::Min);
+    case Builtin::Max:
+      return e.type == Type::Shape ? shapes(ShapeNode::Kind::Intersect) : binary(Op::Max);
+    case Builtin::Clamp: {
+      Value v = binary(Op::Max);
+      return componentwise(Op::Min, v, eval_numeric(arg(2), ctx));
+    }
+    case Builtin::Select: return select_value(cond_to_bool(eval_cond(arg(0), ctx)), arg(1), arg(2), e.type, ctx);
+    case Builtin::Vec2:
+    case Builtin::Vec3:
+    case Builtin::Vec4: return vector_constructor(e, sema::vector_constructor_size(id), ctx);
+    case Builtin::Dot:
+    case Builtin::Length:
+    case Builtin::Normalize: {
+      Value a = eval_numeric(arg(0), ctx);
+      Value b = id == Builtin::Dot ? eval_numeric(arg(1), ctx) : a;
+      ValueId sum = id == Builtin::Dot ? em().binary(Op::Mul, a.c[0], b.c[0]) : em().unary(Op::Sqr, a.c[0]);
+      for (int i = 1; i < a.n; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        ValueId term = id == Builtin::Dot ? em().binary(Op::Mul, a.c[u], b.c[u]) : em().unary(Op::Sqr, a.c[u]);
+        sum = em().binary(Op::Add, sum, term);
+      }
+      if (id == Builtin::Dot) return Value::number(sum);
+      ValueId length = em().unary(Op::Sqrt, sum);
+      if (id == Builtin::Length) return Value::number(length);
+      return componentwise(Op::Div, a, Value::number(length));
+    }
+    case Builtin::Cross: {
+      Value a = eval_numeric(arg(0), ctx);
+      Value b = eval_numeric(arg(1), ctx);
+      auto term = [&](std::size_t i, std::size_t j) {
+        return em().binary(Op::Sub, em().binary(Op::Mul, a.c[i], b.c[j]), em().binary(Op::Mul, a.c[j], b.c[i]));
+      };
+      ValueId out[3] = {term(1, 2), term(2, 0), term(0, 1)};
+      return Value::vector(out, 3);
+    }
+    case Builtin::Union: return shapes(ShapeNode::Kind::Union);
+    case Builtin::Intersection: return shapes(ShapeNode::Kind::Intersect);
+    case Builtin::Difference: return shapes(ShapeNode::Kind::Difference);
+    case Builtin::Complement:
+      return Value::of_shape(combine(ShapeNode::Kind::Complement, eval_shape(arg(0), ctx), nullptr));
+    case Builtin::Paint: {
+      ShapeNode node;
+      node.kind = ShapeNode::Kind::Paint;
+      node.a = eval_shape(arg(0), ctx);
+      Value m = eval(arg(1), ctx);
+      CSG_CHECK(m.kind == Value::Kind::Material, "lowering: paint needs a material");
+      node.material = m.c[0];
+      return Value::of_shape(new_shape(node));
+    }
+    case Builtin::Material: return Value::material(material_value(e, ctx));
+  }
+  internal_error("lowering: unknown built-in");
+}
+
+}  // namespace csg::lower

@@ -1,0 +1,39 @@
+#pragma once
+// The IR builder plus constant folding: lowering folds operations on
+// constants as it emits them, so `x^(1 + 1)` becomes an integer power, a
+// material field computed by a function is seen to be constant, and default
+// arguments like `r^2` with r = 1 leave no instructions behind. Folding uses
+// the interpreter's scalar semantics and never produces NaN or infinity.
+#include <optional>
+
+#include "compiler/ir/builder.hpp"
+
+namespace csg::lower {
+
+using ir::ValueId;
+
+class Emitter {
+ public:
+  explicit Emitter(ir::Function& fn) : fn_(fn), builder_(fn) {}
+
+  ValueId num(double v);
+  ValueId boolean(bool v);
+  ValueId param(std::int64_t index) { return builder_.param(index); }
+  ValueId coord(ir::Op which) { return builder_.coord(which); }
+  ValueId unary(ir::Op op, ValueId a);
+  ValueId binary(ir::Op op, ValueId a, ValueId b);
+  ValueId select(ValueId cond, ValueId a, ValueId b);
+  ValueId pown(ValueId a, std::int64_t n);
+  // a ^ b: an integer power when b is a constant integer, else the real power.
+  ValueId power(ValueId a, ValueId b);
+
+  std::optional<double> constant(ValueId v) const;
+  std::optional<bool> bool_constant(ValueId v) const;
+  bool is_constant(ValueId v, double value) const;
+
+ private:
+  ir::Function& fn_;
+  ir::Builder builder_;
+};
+
+}  // namespace csg::lower

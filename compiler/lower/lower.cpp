@@ -1,0 +1,189 @@
+#include "compiler/lower/lower.hpp"
+
+#include <cmath>
+
+#include "compiler/lower/lowerer.hpp"
+#include "compiler/sema/binding.hpp"
+#include "compiler/support/internal_error.hpp"
+
+namespace csg::lower {
+namespace {
+
+// Drops the instructions the results do not use: folding leaves its
+// constant operands behind (`x^2` emits the 2 before choosing pown).
+void drop_unused(ir::Function& fn) {
+  std::vector<bool> used(fn.instrs.size(), false);
+  used[fn.field] = true;
+  used[fn.material] = true;
+  for (std::size_t i = fn.instrs.size(); i-- > 0;) {
+    if (!used[i]) continue;
+    const ir::Instr& in = fn.instrs[i];
+    for (int a = 0; a < ir::op_info(in.op).arity; ++a) used[in.args[static_cast<std::size_t>(a)]] = true;
+  }
+  std::vector<ir::ValueId> renumber(fn.instrs.size(), 0);
+  std::vector<ir::Instr> kept;
+  for (std::size_t i = 0; i < fn.instrs.size(); ++i) {
+    if (!used[i]) continue;
+    ir::Instr in = fn.instrs[i];
+    for (int a = 0; a < ir::op_info(in.op).arity; ++a) {
+      auto& arg = in.args[static_cast<std::size_t>(a)];
+      arg = renumber[arg];
+    }
+    renumber[i] = static_cast<ir::ValueId>(kept.size());
+    kept.push_back(in);
+  }
+  fn.instrs = std::move(kept);
+  fn.field = renumber[fn.field];
+  fn.material = renumber[fn.material];
+}
+
+}  // namespace
+
+std::optional<ir::Module> lower_program(const fe::Program& program, fe::DiagEngine& diags) {
+  Lowerer lowerer(program, diags);
+  return lowerer.run();
+}
+
+Lowerer::Lowerer(const fe::Program& program, fe::DiagEngine& diags)
+    : program_(program), diags_(diags), top_(program) {
+  ir::MaterialInfo default_material;
+  default_material.name = "default";
+  module_.materials.push_back(default_material);
+}
+
+std::optional<ir::Module> Lowerer::run() {
+  if (program_.modules.empty()) return std::nullopt;
+  const std::size_t main = program_.modules.size() - 1;
+  const auto& items = program_.modules[main].items;
+  // Every param of the main module is a run-time argument, used or not.
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (std::holds_alternative<fe::ParamItem>(items[i])) param_index({main, i});
+  for (const fe::Item& item : items)
+    if (const auto* scene = std::get_if<fe::SceneItem>(&item)) lower_scene(*scene, main);
+  if (failed_) return std::nullopt;
+  return std::move(module_);
+}
+
+void Lowerer::lower_scene(const fe::SceneItem& scene, std::size_t module) {
+  ir::Function fn;
+  fn.name = scene.name;
+  if (scene.bounds_lo && scene.bounds_hi) {
+    auto lo = constant_value(*scene.bounds_lo, module, 3, "the bounds of '" + scene.name + "'");
+    auto hi = constant_value(*scene.bounds_hi, module, 3, "the bounds of '" + scene.name + "'");
+    if (lo && hi) {
+      for (std::size_t a = 0; a < 3; ++a) {
+        fn.bounds_lo[a] = (*lo)[a];
+        fn.bounds_hi[a] = (*hi)[a];
+      }
+    }
+  }
+  FunctionState state{std::make_unique<Emitter>(fn), {}, {}};
+  FunctionState* saved = state_;
+  state_ = &state;
+  Ctx ctx{Scope{nullptr, module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
+  Sample result;
+  if (scene.value->type == fe::Type::Bool) {
+    CondField f = cond_to_field(eval_cond(*scene.value, ctx), false);
+    result = {f.h, f.material ? *f.material : em().num(0)};
+  } else {
+    result = sample(eval_shape(*scene.value, ctx), ctx.point);
+  }
+  fn.field = result.field;
+  fn.material = result.material;
+  state_ = saved;
+  drop_unused(fn);
+  module_.scenes.push_back(std::move(fn));
+}
+
+std::optional<std::array<double, 4>> Lowerer::constant_value(const fe::Expr& e, std::size_t module, int size,
+                                                             const std::string& what) {
+  ir::Function scratch;
+  FunctionState state{std::make_unique<Emitter>(scratch), {}, {}};
+  FunctionState* saved = state_;
+  state_ = &state;
+  Ctx ctx{Scope{nullptr, module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
+  Value v = eval_numeric(e, ctx);
+  std::array<double, 4> out{};
+  bool ok = v.n == size;
+  for (int i = 0; ok && i < size; ++i) {
+    auto c = em().constant(v.c[static_cast<std::size_t>(i)]);
+    ok = c.has_value();
+    if (ok) out[static_cast<std::size_t>(i)] = *c;
+  }
+  state_ = saved;
+  if (ok) return out;
+  diags_.error(fe::DiagKind::NotConstant, e.span, what + " must be a compile-time constant");
+  failed_ = true;
+  return std::nullopt;
+}
+
+std::int64_t Lowerer::param_index(sema::TopLevelRef ref) {
+  auto key = std::make_pair(ref.module, ref.item);
+  if (auto it = param_indexes_.find(key); it != param_indexes_.end()) return it->second;
+  const auto& param = std::get<fe::ParamItem>(top_.item(ref));
+  ir::ParamInfo info;
+  info.name = param.name;
+  const std::string what = "param '" + param.name + "'";
+  auto def = constant_value(*param.default_value, ref.module, 1, "the default value of " + what);
+  auto lo = constant_value(*param.lo, ref.module, 1, "the lower bound of " + what);
+  auto hi = constant_value(*param.hi, ref.module, 1, "the upper bound of " + what);
+  if (def && lo && hi) {
+    info.default_value = (*def)[0];
+    info.lo = (*lo)[0];
+    info.hi = (*hi)[0];
+    // Sema checks this when it can evaluate the parts; here it always can.
+    if (!(std::isfinite(info.lo) && std::isfinite(info.hi) && info.lo < info.hi && info.lo <= info.default_value &&
+          info.default_value <= info.hi)) {
+      diags_.error(fe::DiagKind::ParamOutOfRange, param.span, what + " has an empty range or a default outside it");
+      failed_ = true;
+    }
+  }
+  const auto index = static_cast<std::int64_t>(module_.params.size());
+  module_.params.push_back(info);
+  param_indexes_.emplace(key, index);
+  return index;
+}
+
+ValueId Lowerer::material_value(const fe::CallExpr& call, const Ctx& ctx) {
+  const sema::BuiltinInfo& info = sema::builtin_info(sema::Builtin::Material);
+  std::vector<sema::FormalParam> formals;
+  for (const sema::BuiltinParam& p : info.params) formals.push_back({p.name, !p.required, std::nullopt});
+  sema::BoundArgs bound = sema::bind_arguments(formals, call.args, info.name, call.span);
+  ir::MaterialInfo m;
+  m.name = material_name_hint_;
+  double* numbers[5] = {nullptr, &m.specular, &m.shininess, &m.reflect, &m.transparency};
+  for (std::size_t p = 0; p < formals.size(); ++p) {
+    if (bound.arg_for_param[p] < 0) {
+      if (numbers[p]) *numbers[p] = info.params[p].default_value;
+      continue;
+    }
+    const fe::Expr& arg = *call.args[static_cast<std::size_t>(bound.arg_for_param[p])].value;
+    Value v = eval_numeric(arg, ctx);
+    const int want = p == 0 ? 3 : 1;
+    bool ok = v.n == want;
+    for (int i = 0; ok && i < want; ++i) {
+      auto c = em().constant(v.c[static_cast<std::size_t>(i)]);
+      ok = c.has_value();
+      if (ok) (p == 0 ? m.color[i] : *numbers[p]) = *c;
+    }
+    if (!ok) {
+      diags_.error(fe::DiagKind::NotConstant, arg.span,
+                   std::string("material field '") + info.params[p].name + "' must be a compile-time constant");
+      failed_ = true;
+    }
+  }
+  auto same = [](const ir::MaterialInfo& a, const ir::MaterialInfo& b) {
+    return a.color[0] == b.color[0] && a.color[1] == b.color[1] && a.color[2] == b.color[2] &&
+           a.specular == b.specular && a.shininess == b.shininess && a.reflect == b.reflect &&
+           a.transparency == b.transparency;
+  };
+  // Index 0 is the built-in default; user materials are distinct entries from 1 on.
+  for (std::size_t i = 1; i < module_.materials.size(); ++i)
+    if (same(module_.materials[i], m) && (m.name.empty() || m.name == module_.materials[i].name))
+      return em().num(static_cast<double>(i));
+  if (m.name.empty()) m.name = "material" + std::to_string(module_.materials.size());
+  module_.materials.push_back(m);
+  return em().num(static_cast<double>(module_.materials.size() - 1));
+}
+
+}  // namespace csg::lower

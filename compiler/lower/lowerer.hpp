@@ -1,0 +1,106 @@
+#pragma once
+// The AST -> IR evaluator behind lower_program (internal to csg_lower).
+// Everything is inlined: a call evaluates the callee's body with its
+// parameters bound; a shape is a closure sampled at points. Evaluation is
+// memoized per (closure, point) and per (top-level let, point), so sharing in
+// the source stays sharing in the work (the builder hash-conses the IR).
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <tuple>
+#include <unordered_map>
+
+#include "compiler/frontend/diag.hpp"
+#include "compiler/frontend/loader.hpp"
+#include "compiler/lower/emitter.hpp"
+#include "compiler/lower/values.hpp"
+#include "compiler/sema/builtins.hpp"
+#include "compiler/sema/scope.hpp"
+
+namespace csg::lower {
+
+struct Ctx {
+  Scope scope;
+  Point point;
+};
+
+class Lowerer {
+ public:
+  Lowerer(const fe::Program& program, fe::DiagEngine& diags);
+  std::optional<ir::Module> run();
+
+ private:
+  // ---- module level (lower.cpp) ----
+  void lower_scene(const fe::SceneItem& scene, std::size_t module);
+  std::int64_t param_index(sema::TopLevelRef ref);
+  // Evaluates a top-level constant (param parts, bounds) in a scratch function.
+  std::optional<std::array<double, 4>> constant_value(const fe::Expr& e, std::size_t module, int size,
+                                                      const std::string& what);
+  ValueId material_value(const fe::CallExpr& call, const Ctx& ctx);
+
+  // ---- expressions (eval_expr.cpp) ----
+  Value eval(const fe::Expr& e, const Ctx& ctx);
+  // `e` converted to `want` (num <-> shape; a num becomes a closure over e).
+  Value eval_as(const fe::Expr& e, const Ctx& ctx, fe::Type want);
+  ValueId eval_num(const fe::Expr& e, const Ctx& ctx);        // num (a shape sampled here)
+  Value eval_numeric(const fe::Expr& e, const Ctx& ctx);      // num or vector
+  const ShapeNode* eval_shape(const fe::Expr& e, const Ctx& ctx);
+  const CondNode* eval_cond(const fe::Expr& e, const Ctx& ctx);
+  Value eval_name(const fe::NameExpr& e, const Ctx& ctx);
+  Value eval_top_level(sema::TopLevelRef ref, const Ctx& ctx);
+  Value eval_unary(const fe::UnaryExpr& e, const Ctx& ctx);
+  Value eval_binary(const fe::BinaryExpr& e, const Ctx& ctx);
+  Value eval_member(const fe::MemberExpr& e, const Ctx& ctx);
+  Value eval_block(const fe::BlockExpr& e, const Ctx& ctx);
+  Value select_value(ValueId cond, const fe::Expr& a, const fe::Expr& b, fe::Type type, const Ctx& ctx);
+  Value componentwise(ir::Op op, const Value& a, const Value& b);
+  Value map_components(ir::Op op, const Value& a);
+  static EnvRef bind(EnvRef parent, const std::string& name, Value value);
+  static const Value* find_local(const EnvRef& env, const std::string& name);
+
+  // ---- calls (calls.cpp) ----
+  Value eval_call(const fe::CallExpr& e, const Ctx& ctx);
+  Value call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, const Ctx& ctx);
+  Value sample_call(const fe::CallExpr& e, const Ctx& ctx);
+  Value call_builtin(const fe::CallExpr& e, sema::Builtin id, const Ctx& ctx);
+  Value vector_constructor(const fe::CallExpr& e, int n, const Ctx& ctx);
+
+  // ---- shapes (closures.cpp) ----
+  const ShapeNode* new_shape(ShapeNode node);
+  const ShapeNode* combine(ShapeNode::Kind kind, const ShapeNode* a, const ShapeNode* b);
+  Sample sample(const ShapeNode* s, Point q);
+  Sample sample_uncached(const ShapeNode* s, Point q);
+  ValueId pick_material(ValueId take_a, ValueId ma, ValueId mb);
+
+  // ---- conditions (conditions.cpp) ----
+  const CondNode* new_cond(CondNode node);
+  ValueId cond_to_bool(const CondNode* c);
+  struct CondField {
+    ValueId h;
+    std::optional<ValueId> material;  // from the `0 in F` atoms
+  };
+  CondField cond_to_field(const CondNode* c, bool negated);
+
+  Emitter& em() { return *state_->emitter; }
+
+  // Per IR function being built: memo keys hold that function's ValueIds.
+  struct FunctionState {
+    std::unique_ptr<Emitter> emitter;
+    std::map<std::tuple<const ShapeNode*, ValueId, ValueId, ValueId>, Sample> samples;
+    std::map<std::tuple<const void*, ValueId, ValueId, ValueId>, Value> lets;
+  };
+  FunctionState* state_ = nullptr;
+
+  const fe::Program& program_;
+  fe::DiagEngine& diags_;
+  sema::ProgramScopes top_;
+  ir::Module module_;
+  std::map<std::pair<std::size_t, std::size_t>, std::int64_t> param_indexes_;
+  std::deque<ShapeNode> shapes_;  // stable addresses: nodes point at each other
+  std::deque<CondNode> conds_;
+  std::string material_name_hint_;  // the let being evaluated, to name its material
+  bool failed_ = false;
+};
+
+}  // namespace csg::lower

@@ -1,0 +1,95 @@
+#pragma once
+// What lowering computes for an expression. Numbers, vectors, booleans and
+// materials are IR values at the current point; a shape is a closure that can
+// be sampled at any point; a condition is kept as a tree until its use says
+// whether it is a boolean (if/select) or a level-set field (a scene).
+#include <array>
+#include <memory>
+#include <string>
+
+#include "compiler/frontend/ast.hpp"
+#include "compiler/ir/ir.hpp"
+
+namespace csg::lower {
+
+using ir::ValueId;
+
+struct Point {
+  ValueId x = 0, y = 0, z = 0;
+};
+
+struct ShapeNode;
+struct CondNode;
+struct Env;
+using EnvRef = std::shared_ptr<const Env>;
+
+// Where names are looked up: local bindings, then a module's top level.
+struct Scope {
+  EnvRef locals;
+  std::size_t module = 0;
+};
+
+struct Value {
+  enum class Kind : unsigned char { Num, Vec, Bool, Material, Shape };
+  Kind kind = Kind::Num;
+  std::array<ValueId, 4> c{};  // Num: c[0]; Vec: c[0..n); Material: c[0], the id as a number
+  int n = 1;
+  const CondNode* cond = nullptr;    // Bool
+  const ShapeNode* shape = nullptr;  // Shape
+
+  static Value number(ValueId v);
+  static Value vector(const ValueId* comps, int n);
+  static Value condition(const CondNode* c);
+  static Value material(ValueId id);
+  static Value of_shape(const ShapeNode* s);
+};
+
+struct Env {
+  EnvRef parent;
+  std::string name;
+  Value value;
+};
+
+// A field value and the material id there.
+struct Sample {
+  ValueId field = 0;
+  ValueId material = 0;
+};
+
+struct ShapeNode {
+  enum class Kind : unsigned char {
+    Expr,        // an expression re-evaluated at each point it is sampled at
+    Fixed,       // already sampled (s(q)): the same everywhere
+    Union, Intersect, Difference, Complement,
+    Paint,       // a's field, one material
+    Select,      // a where cond holds, else b (cond fixed where it was evaluated)
+  };
+  Kind kind = Kind::Expr;
+  const fe::Expr* expr = nullptr;  // Expr
+  Scope scope;                     // Expr
+  Sample fixed;                    // Fixed
+  const ShapeNode* a = nullptr;
+  const ShapeNode* b = nullptr;
+  ValueId material = 0;  // Paint
+  ValueId cond = 0;      // Select: a boolean IR value
+};
+
+struct CondNode {
+  enum class Kind : unsigned char {
+    Const,    // value
+    Compare,  // lhs op rhs
+    Level,    // `level in F`: lhs = level, rhs = F, with F's material
+    And, Or, Not,
+    Select,   // a if cond else b
+  };
+  Kind kind = Kind::Const;
+  bool value = false;
+  ir::Op op = ir::Op::Lt;  // Compare: Lt, Le, Gt, Ge, Eq or Ne
+  ValueId lhs = 0, rhs = 0;
+  ValueId material = 0;  // Level
+  ValueId cond = 0;      // Select
+  const CondNode* a = nullptr;
+  const CondNode* b = nullptr;
+};
+
+}  // namespace csg::lower

@@ -1,0 +1,49 @@
+#pragma once
+// The built-in names of the language (docs/language.md, "Built-in functions"
+// and "The point, time and parameters"), shared by sema and lowering.
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace csg::sema {
+
+enum class Builtin : unsigned char {
+  // num -> num, componentwise on vectors
+  Sqrt, Cbrt, Exp, Log, Sin, Cos, Tan, Abs, Sign, Floor, Fract,
+  // (num, num) -> num, componentwise with broadcast
+  Atan2, Pow, Mod,
+  Min, Max, Clamp, Select,
+  Vec2, Vec3, Vec4,
+  Dot, Length, Normalize, Cross,
+  Union, Intersection, Difference, Complement,
+  Paint, Material,
+};
+
+struct BuiltinParam {
+  const char* name;
+  bool required;
+  double default_value;  // only for material's optional fields
+};
+
+struct BuiltinInfo {
+  Builtin id;
+  const char* name;
+  std::span<const BuiltinParam> params;
+  bool positional_only;  // vecN: 1..N components, no names
+};
+
+const BuiltinInfo* find_builtin(std::string_view name);
+const BuiltinInfo& builtin_info(Builtin id);
+std::span<const BuiltinInfo> all_builtins();
+
+// x y z t p: the current point and time.
+enum class PointName : unsigned char { X, Y, Z, T, P };
+std::optional<PointName> find_point_name(std::string_view name);
+
+// Names a program may not define: the point names and the built-in functions.
+bool is_reserved_name(std::string_view name);
+
+// Component count of vec2/vec3/vec4 built-in constructors (0 for others).
+int vector_constructor_size(Builtin id);
+
+}  // namespace csg::sema

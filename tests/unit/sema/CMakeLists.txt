@@ -1,0 +1,3 @@
+add_executable(csg_sema_tests sema_errors_test.cpp sema_valid_test.cpp)
+target_link_libraries(csg_sema_tests PRIVATE csg_sema csg_frontend GTest::gtest_main csg_defaults)
+gtest_discover_tests(csg_sema_tests PROPERTIES LABELS sema)
