@@ -325,4 +325,10 @@ CSG_INSTANTIATE(float)
 CSG_INSTANTIATE(double)
 #undef CSG_INSTANTIATE
 
+Function surface_function(const Function& fn) {
+  Function f = fn;
+  f.field = fn.surface;
+  return f;
+}
+
 }  // namespace csg::ir

@@ -89,6 +89,10 @@ template <class T>
 ia::Interval<T> eval_box(const Function& fn, ia::Interval<T> x, ia::Interval<T> y, ia::Interval<T> z,
                          T t, std::span<const double> params);
 
+// A copy of fn whose field is its surface result: evaluators built on it give
+// the gradient that shades a hit (docs/rendering.md).
+Function surface_function(const Function& fn);
+
 // The params' default values, in index order.
 std::vector<double> default_params(const Module& m);
 

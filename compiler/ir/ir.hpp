@@ -2,6 +2,7 @@
 // The IR: one SSA DAG of scalar ops per scene, over x, y, z, t and params.
 // A scene function has two results: the field (f < 0 inside) and the
 // material id at the point (a number; material ids index Module::materials).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -64,6 +65,14 @@ struct Function {
   std::vector<Instr> instrs;
   ValueId field = 0;
   ValueId material = 0;
+  // The field whose gradient gives the shading normal at a hit: `field`
+  // itself, except in condition scenes, where `field` is the non-negative
+  // h and this is the field of the level set that holds there.
+  ValueId surface = 0;
+
+  // Every result, for code that renumbers values.
+  std::array<ValueId*, 3> results() { return {&field, &material, &surface}; }
+  std::array<ValueId, 3> results() const { return {field, material, surface}; }
 };
 
 struct Module {

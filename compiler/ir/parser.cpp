@@ -347,6 +347,7 @@ class Parser {
                                          : "undefined value %" + u.text));
     if (!body.field) error_at(kw.line, kw.col, "scene '" + fn.name + "' has no 'field' line");
     if (!body.material) error_at(kw.line, kw.col, "scene '" + fn.name + "' has no 'material' line");
+    if (!body.surface) fn.surface = fn.field;  // optional: the field unless it says otherwise
     m_.scenes.push_back(std::move(fn));
     scene_locs_.push_back({kw.line, kw.col});
     instr_locs_.push_back(std::move(locs));
@@ -363,7 +364,7 @@ class Parser {
   struct Body {
     std::map<std::uint64_t, ValueId> names;
     std::vector<Use> pending;
-    bool field = false, material = false;
+    bool field = false, material = false, surface = false;
     std::optional<std::uint64_t> defining;  // the value of the line being read
   };
 
@@ -386,20 +387,20 @@ class Parser {
   void body_line(Function& fn, Body& b, std::vector<Loc>& locs) {
     const Token& k = peek();
     if (k.kind == Tok::Newline) { next(); return; }
-    if (is_word("field") || is_word("material")) {
-      const bool is_field = k.text == "field";
+    if (is_word("field") || is_word("material") || is_word("surface")) {
+      const bool is_field = k.text == "field", is_material = k.text == "material";
       next();
-      bool& seen = is_field ? b.field : b.material;
+      bool& seen = is_field ? b.field : is_material ? b.material : b.surface;
       if (seen) fail(k, "duplicate '" + k.text + "' line");
       if (peek().kind != Tok::Value) fail(peek(), "expected a value, got " + describe(peek()));
       const ValueId v = use(b, next());
       expect_eol();
       seen = true;
-      (is_field ? fn.field : fn.material) = v;
+      (is_field ? fn.field : is_material ? fn.material : fn.surface) = v;
       return;
     }
     if (k.kind != Tok::Value)
-      fail(k, "expected '%N = op ...', 'field', 'material' or '}', got " + describe(k));
+      fail(k, "expected '%N = op ...', 'field', 'material', 'surface' or '}', got " + describe(k));
     next();
     const std::uint64_t name = value_name(k);
     if (b.names.count(name)) fail(k, "value %" + k.text + " is defined twice");

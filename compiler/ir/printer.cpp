@@ -63,7 +63,9 @@ void print_function(std::ostream& os, const Module& m, const Function& fn) {
   for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_hi[i]) << (i < 2 ? ", " : "");
   os << ") {\n";
   for (std::size_t i = 0; i < fn.instrs.size(); ++i) print_instr(os, m, fn.instrs[i], i);
-  os << "  field %" << fn.field << "\n  material %" << fn.material << "\n}\n";
+  os << "  field %" << fn.field << "\n  material %" << fn.material << "\n";
+  if (fn.surface != fn.field) os << "  surface %" << fn.surface << "\n";  // only where it differs
+  os << "}\n";
 }
 
 void print_module(std::ostream& os, const Module& m) {

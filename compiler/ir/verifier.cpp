@@ -21,6 +21,7 @@ class Checker {
     for (std::size_t i = 0; i < fn_.instrs.size(); ++i) check_instr(static_cast<ValueId>(i));
     check_result(fn_.field, "field");
     check_result(fn_.material, "material");
+    check_result(fn_.surface, "surface");
     check_material_const();
     for (int a = 0; a < 3; ++a)
       if (!(fn_.bounds_lo[a] < fn_.bounds_hi[a]))

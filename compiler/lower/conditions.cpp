@@ -56,7 +56,10 @@ ValueId Lowerer::cond_to_bool(const CondNode* c) {
 Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
   auto zero = [this] { return em().num(0); };
   switch (c->kind) {
-    case CondNode::Kind::Const: return {em().num(c->value != negated ? 0.0 : 1.0), std::nullopt};
+    case CondNode::Kind::Const: {
+      ValueId h = em().num(c->value != negated ? 0.0 : 1.0);
+      return {h, std::nullopt, h};
+    }
     case CondNode::Kind::Compare: {
       const Op op = negated ? negate_comparison(c->op) : c->op;
       const bool rhs_zero = em().is_constant(c->rhs, 0.0) || em().is_constant(c->rhs, -0.0);
@@ -64,18 +67,18 @@ Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
         case Op::Lt:
         case Op::Le: {  // a < b: max(a - b, 0)
           ValueId d = rhs_zero ? c->lhs : em().binary(Op::Sub, c->lhs, c->rhs);
-          return {em().binary(Op::Max, d, zero()), std::nullopt};
+          return {em().binary(Op::Max, d, zero()), std::nullopt, d};
         }
         case Op::Gt:
         case Op::Ge: {  // a > b: max(b - a, 0)
           ValueId d = rhs_zero ? em().unary(Op::Neg, c->lhs) : em().binary(Op::Sub, c->rhs, c->lhs);
-          return {em().binary(Op::Max, d, zero()), std::nullopt};
+          return {em().binary(Op::Max, d, zero()), std::nullopt, d};
         }
         case Op::Eq: {
           ValueId d = rhs_zero ? c->lhs : em().binary(Op::Sub, c->lhs, c->rhs);
-          return {em().unary(Op::Abs, d), std::nullopt};
+          return {em().unary(Op::Abs, d), std::nullopt, d};
         }
-        case Op::Ne: return {zero(), std::nullopt};  // holds almost everywhere: its closure is all space
+        case Op::Ne: return {zero(), std::nullopt, zero()};  // holds almost everywhere: its closure is all space
         case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
         case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Recip:
         case Op::Sqr: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
@@ -89,7 +92,7 @@ Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
       CSG_CHECK(!negated, "lowering: 'not' of a level set (sema rejects it)");
       const bool level_zero = em().is_constant(c->lhs, 0.0) || em().is_constant(c->lhs, -0.0);
       ValueId d = level_zero ? c->rhs : em().binary(Op::Sub, c->rhs, c->lhs);
-      return {em().unary(Op::Abs, d), c->material};
+      return {em().unary(Op::Abs, d), c->material, d};
     }
     case CondNode::Kind::And:
     case CondNode::Kind::Or: {
@@ -97,7 +100,13 @@ Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
       const bool is_and = (c->kind == CondNode::Kind::And) != negated;
       CondField a = cond_to_field(c->a, negated);
       CondField b = cond_to_field(c->b, negated);
-      CondField out{em().binary(is_and ? Op::Max : Op::Min, a.h, b.h), std::nullopt};
+      // The side whose h was taken gives the surface (and the material, below).
+      ValueId take_a = em().binary(is_and ? Op::Ge : Op::Le, a.h, b.h);
+      ValueId surface = a.surface == b.surface ? a.surface : em().select(take_a, a.surface, b.surface);
+      // An `and` whose one side has a `0 in F` atom is that atom's surface.
+      if (is_and && a.material && !b.material) surface = a.surface;
+      if (is_and && b.material && !a.material) surface = b.surface;
+      CondField out{em().binary(is_and ? Op::Max : Op::Min, a.h, b.h), std::nullopt, surface};
       if (!a.material && !b.material) return out;
       if (is_and && (!a.material || !b.material)) {
         out.material = a.material ? a.material : b.material;  // the side that has one
@@ -106,14 +115,14 @@ Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
       // Both (or, for `or`, one side): the material of the side whose h was taken.
       ValueId ma = a.material ? *a.material : zero();
       ValueId mb = b.material ? *b.material : zero();
-      out.material = ma == mb ? ma : pick_material(em().binary(is_and ? Op::Ge : Op::Le, a.h, b.h), ma, mb);
+      out.material = ma == mb ? ma : pick_material(take_a, ma, mb);
       return out;
     }
     case CondNode::Kind::Not: return cond_to_field(c->a, !negated);
     case CondNode::Kind::Select: {
       CondField a = cond_to_field(c->a, negated);
       CondField b = cond_to_field(c->b, negated);
-      CondField out{em().select(c->cond, a.h, b.h), std::nullopt};
+      CondField out{em().select(c->cond, a.h, b.h), std::nullopt, em().select(c->cond, a.surface, b.surface)};
       if (a.material || b.material)
         out.material = pick_material(c->cond, a.material ? *a.material : zero(), b.material ? *b.material : zero());
       return out;

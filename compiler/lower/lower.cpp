@@ -3,41 +3,11 @@
 #include <cmath>
 
 #include "compiler/lower/lowerer.hpp"
+#include "compiler/passes/passes.hpp"
 #include "compiler/sema/binding.hpp"
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::lower {
-namespace {
-
-// Drops the instructions the results do not use: folding leaves its
-// constant operands behind (`x^2` emits the 2 before choosing pown).
-void drop_unused(ir::Function& fn) {
-  std::vector<bool> used(fn.instrs.size(), false);
-  used[fn.field] = true;
-  used[fn.material] = true;
-  for (std::size_t i = fn.instrs.size(); i-- > 0;) {
-    if (!used[i]) continue;
-    const ir::Instr& in = fn.instrs[i];
-    for (int a = 0; a < ir::op_info(in.op).arity; ++a) used[in.args[static_cast<std::size_t>(a)]] = true;
-  }
-  std::vector<ir::ValueId> renumber(fn.instrs.size(), 0);
-  std::vector<ir::Instr> kept;
-  for (std::size_t i = 0; i < fn.instrs.size(); ++i) {
-    if (!used[i]) continue;
-    ir::Instr in = fn.instrs[i];
-    for (int a = 0; a < ir::op_info(in.op).arity; ++a) {
-      auto& arg = in.args[static_cast<std::size_t>(a)];
-      arg = renumber[arg];
-    }
-    renumber[i] = static_cast<ir::ValueId>(kept.size());
-    kept.push_back(in);
-  }
-  fn.instrs = std::move(kept);
-  fn.field = renumber[fn.field];
-  fn.material = renumber[fn.material];
-}
-
-}  // namespace
 
 std::optional<ir::Module> lower_program(const fe::Program& program, fe::DiagEngine& diags) {
   Lowerer lowerer(program, diags);
@@ -81,17 +51,20 @@ void Lowerer::lower_scene(const fe::SceneItem& scene, std::size_t module) {
   FunctionState* saved = state_;
   state_ = &state;
   Ctx ctx{Scope{nullptr, module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
-  Sample result;
   if (scene.value->type == fe::Type::Bool) {
     CondField f = cond_to_field(eval_cond(*scene.value, ctx), false);
-    result = {f.h, f.material ? *f.material : em().num(0)};
+    fn.field = f.h;
+    fn.material = f.material ? *f.material : em().num(0);
+    fn.surface = f.surface;
   } else {
-    result = sample(eval_shape(*scene.value, ctx), ctx.point);
+    Sample result = sample(eval_shape(*scene.value, ctx), ctx.point);
+    fn.field = fn.surface = result.field;
+    fn.material = result.material;
   }
-  fn.field = result.field;
-  fn.material = result.material;
   state_ = saved;
-  drop_unused(fn);
+  // Folding while emitting leaves its constant operands behind (`x^2` emits
+  // the 2 before choosing pown): drop them so even unoptimized IR is lean.
+  passes::dce(fn);
   module_.scenes.push_back(std::move(fn));
 }
 

@@ -79,6 +79,7 @@ class Lowerer {
   struct CondField {
     ValueId h;
     std::optional<ValueId> material;  // from the `0 in F` atoms
+    ValueId surface;                  // the signed field of the atom that holds (for normals)
   };
   CondField cond_to_field(const CondNode* c, bool negated);
 

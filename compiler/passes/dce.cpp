@@ -1,3 +1,4 @@
+#include <utility>
 #include <vector>
 
 #include "compiler/passes/passes.hpp"
@@ -8,7 +9,7 @@ bool dce(ir::Function& fn) {
   const std::size_t n = fn.instrs.size();
   if (n == 0) return false;
   std::vector<bool> live(n, false);
-  live[fn.field] = live[fn.material] = true;
+  for (ir::ValueId r : std::as_const(fn).results()) live[r] = true;
   for (std::size_t i = n; i-- > 0;) {
     if (!live[i]) continue;
     const ir::Instr& in = fn.instrs[i];
@@ -25,8 +26,7 @@ bool dce(ir::Function& fn) {
   }
   const bool changed = out.size() != n;
   fn.instrs = std::move(out);
-  fn.field = id[fn.field];
-  fn.material = id[fn.material];
+  for (ir::ValueId* r : fn.results()) *r = id[*r];
   return changed;
 }
 

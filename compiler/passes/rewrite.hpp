@@ -24,8 +24,7 @@ struct Replacements {
     return changed;
   }
   void apply_results(ir::Function& fn) const {
-    fn.field = to[fn.field];
-    fn.material = to[fn.material];
+    for (ir::ValueId* r : fn.results()) *r = to[*r];
   }
 };
 
