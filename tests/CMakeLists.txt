@@ -5,6 +5,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_subdirectory(unit)
 add_subdirectory(golden)
 add_subdirectory(examples)
+add_subdirectory(render)
 add_subdirectory(fuzz)
 
 # Every malformed input gets a located error in under a second (3 s under

@@ -1,0 +1,1 @@
+add_subdirectory(glsl)  # csg_backend_glsl

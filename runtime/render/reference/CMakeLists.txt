@@ -1,0 +1,1 @@
+# placeholder: the owner writes this
