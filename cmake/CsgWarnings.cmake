@@ -5,7 +5,9 @@ target_compile_options(csg_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Wunused -Woverloaded-virtual -Wconversion -Wsign-conversion
   -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
-  -Werror=switch -Werror)
+  -Werror=switch -Werror
+  # GCC 12 at -O3 reports impossible std::string copies (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Interval code must not be contracted into FMA or reassociated: its error
 # bounds assume each operation rounds once.

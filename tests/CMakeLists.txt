@@ -29,3 +29,8 @@ add_test(NAME malformed_generated
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
                  $<TARGET_FILE:csgc> ${csg_generated_dir} ${csg_malformed_limit} --min-rows 3)
 set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_large LABELS malformed)
+
+# The command line as scripts use it: exit codes, formats, batch queries.
+add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
+                          $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES LABELS cli)
