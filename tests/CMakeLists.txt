@@ -6,6 +6,7 @@ add_subdirectory(unit)
 add_subdirectory(golden)
 add_subdirectory(examples)
 add_subdirectory(render)
+add_subdirectory(render_gl)
 add_subdirectory(fuzz)
 
 # Every malformed input gets a located error in under a second (3 s under

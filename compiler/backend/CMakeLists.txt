@@ -1,1 +1,3 @@
-add_subdirectory(glsl)  # csg_backend_glsl
+# IR -> source. One shared C-like printer; a target per language.
+add_subdirectory(c_like)  # csg_backend_c_like: SSA statements through a table of op spellings
+add_subdirectory(glsl)    # csg_backend_glsl: the ray-casting fragment shader

@@ -13,5 +13,7 @@ using Runner = std::function<int()>;
 Runner add_check_command(CLI::App& app);
 Runner add_compile_command(CLI::App& app);
 Runner add_eval_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
 
 }  // namespace csg::cli

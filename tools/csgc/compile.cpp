@@ -1,8 +1,9 @@
-// csgc compile FILE --emit ast|ir [-o OUT]: show what a file becomes.
+// csgc compile FILE --emit ast|ir|glsl [-o OUT]: show what a file becomes.
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
 #include "compiler/frontend/ast_dump.hpp"
 #include "compiler/ir/printer.hpp"
@@ -19,7 +20,41 @@ struct CompileArgs {
   std::string scene;
   bool no_opt = false;
   bool dump_passes = false;
+  // --emit glsl: what the shader compiles in (the counts are uniforms).
+  bool shadows = false;
+  int reflections = 0;
+  double transparency = 0;
+  bool reflections_given = false, transparency_given = false;
+  bool no_outward_rounding = false;
 };
+
+// One scene (driver::select_scene: the named one, else main, else the only
+// one) as a GLSL program: the fragment shader, or with -o X the files
+// X (fragment) and X.vert.
+int emit_glsl(driver::Compilation& c, const CompileArgs& a) {
+  const ir::Function* f = driver::select_scene(c, a.scene);
+  if (!f) {
+    c.diags.print(std::cerr);
+    return kUserError;
+  }
+  backend::glsl::GlslOptions o;
+  o.shadows = a.shadows;
+  o.reflections = a.reflections_given;
+  o.transparency = a.transparency_given;
+  o.outward_rounding = !a.no_outward_rounding;
+  const backend::glsl::GlslProgram prog = backend::glsl::emit_glsl(*c.module, *f, o);
+  OutputFile out(a.output);
+  if (!out.ok()) return kUserError;
+  out.stream() << prog.fragment;
+  if (!out.close()) return kUserError;
+  if (!a.output.empty()) {
+    OutputFile vert(a.output + ".vert");
+    if (!vert.ok()) return kUserError;
+    vert.stream() << prog.vertex;
+    if (!vert.close()) return kUserError;
+  }
+  return kOk;
+}
 
 int run_compile(const CompileArgs& a) {
   driver::CompileOptions opts;
@@ -31,6 +66,7 @@ int run_compile(const CompileArgs& a) {
     c->diags.print(std::cerr);
     return kUserError;
   }
+  if (a.emit == "glsl") return emit_glsl(*c, a);
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;
   if (a.emit == "ast") {
@@ -55,16 +91,31 @@ int run_compile(const CompileArgs& a) {
 }  // namespace
 
 Runner add_compile_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("compile", "Compile a .csg file and print its AST or IR");
+  auto* cmd = app.add_subcommand("compile", "Compile a .csg file and print its AST, IR or GLSL program");
   auto a = std::make_shared<CompileArgs>();
   cmd->add_option("file", a->file, "The .csg file (or .csgir)")->required();
-  cmd->add_option("--emit", a->emit, "What to print: ast or ir")
-      ->check(CLI::IsMember({"ast", "ir"}))->capture_default_str();
+  cmd->add_option("--emit", a->emit,
+                  "What to print: ast, ir, or glsl (the ray-casting fragment shader of one scene; "
+                  "with -o OUT the vertex shader goes to OUT.vert)")
+      ->check(CLI::IsMember({"ast", "ir", "glsl"}))->capture_default_str();
   cmd->add_option("-o,--output", a->output, "Write to this file instead of standard output");
-  cmd->add_option("--scene", a->scene, "Only this scene (IR only)");
+  cmd->add_option("--scene", a->scene,
+                  "Only this scene (ir), or the scene to compile (glsl; default: main, else the only one)");
+  cmd->add_flag("--shadows", a->shadows, "glsl: compile in shadow rays (uniform u_shadow_eps)");
+  cmd->add_option("--reflections", a->reflections,
+                  "glsl: compile in traced reflections; N, the chain length, is the uniform u_reflections");
+  cmd->add_option("--transparency", a->transparency,
+                  "glsl: compile in up to 8 transparency layers; A, the default transparency, is the "
+                  "uniform u_transparency");
+  cmd->add_flag("--no-outward-rounding", a->no_outward_rounding,
+                "glsl: drop the interval widening (unsound; only to measure the cost of soundness)");
   cmd->add_flag("--no-opt", a->no_opt, "Print the IR as lowered, before the passes");
   cmd->add_flag("--dump-passes", a->dump_passes, "Print the IR after each pass to standard error");
-  return [a] { return run_compile(*a); };
+  return [a, cmd] {
+    a->reflections_given = cmd->count("--reflections") > 0;
+    a->transparency_given = cmd->count("--transparency") > 0;
+    return run_compile(*a);
+  };
 }
 
 }  // namespace csg::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   Runner check = add_check_command(app);
   Runner compile = add_compile_command(app);
   Runner eval = add_eval_command(app);
+  Runner render = add_render_command(app);
+  Runner bench = add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -37,6 +39,8 @@ int main(int argc, char** argv) {
       if (name == "check") return check();
       if (name == "compile") return compile();
       if (name == "eval") return eval();
+      if (name == "render") return render();
+      if (name == "bench") return bench();
     }
     std::cerr << "csgc: error: no subcommand\n";
     return kUsageError;

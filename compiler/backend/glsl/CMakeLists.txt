@@ -1,1 +1,25 @@
-# placeholder: the owner writes this
+# csg_backend_glsl: IR -> a GL 4.5 program (docs/glsl-backend.md). The prelude
+# is real GLSL, embedded at build time; list the files one by one (no globs).
+# It prints through the shared C-like printer (../c_like).
+
+# File order matters: a section's requirements come from earlier or the same file.
+csg_embed_files(csg_glsl_prelude_files NAMESPACE csg_glsl_prelude BASE ${CMAKE_CURRENT_SOURCE_DIR}/prelude
+  FILES
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_core.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/point.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_elementary.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_misc.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_ray.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_shade.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_shadows.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_reflections.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_main.glsl)
+
+add_library(csg_backend_glsl STATIC
+  glsl_backend.cpp
+  glsl_target.cpp
+  prelude.cpp)
+target_include_directories(csg_backend_glsl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(csg_backend_glsl
+  PUBLIC csg_ir csg_backend_c_like
+  PRIVATE csg_defaults csg_glsl_prelude_files)

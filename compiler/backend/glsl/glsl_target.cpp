@@ -1,0 +1,158 @@
+#include "compiler/backend/glsl/glsl_target.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "compiler/support/internal_error.hpp"
+#include "csg/interval/fp.hpp"
+
+namespace csg::backend::glsl {
+namespace {
+
+using c_like::Mode;
+using ir::Op;
+
+// |n| beyond this has no int spelling; such powers are left unexpanded (see below).
+constexpr std::int64_t kMaxPown = 0x3fffffff;
+
+std::string point_pattern(const ir::Instr& in) {
+  const std::string infix = c_like::c_point_infix(in.op);
+  if (!infix.empty()) return infix;
+  switch (in.op) {
+    case Op::Const: return "$c";
+    case Op::X: return "p.x";
+    case Op::Y: return "p.y";
+    case Op::Z: return "p.z";
+    case Op::T: return "u_time";
+    case Op::Param: return "$p";
+    case Op::Recip: return "1.0 / $0";
+    case Op::Pown:
+      if (in.iimm > kMaxPown || in.iimm < -kMaxPown) return "pow($0, " + float_literal(static_cast<float>(in.iimm)) + ")";
+      return "ppown($0, $n)";
+    case Op::Pow: return "pow($0, $1)";
+    case Op::Sqrt: return "sqrt($0)";
+    case Op::Cbrt: return "pcbrt($0)";
+    case Op::Exp: return "exp($0)";
+    case Op::Log: return "log($0)";
+    case Op::Sin: return "sin($0)";
+    case Op::Cos: return "cos($0)";
+    case Op::Tan: return "tan($0)";
+    case Op::Atan2: return "atan($0, $1)";
+    case Op::Abs: return "abs($0)";
+    case Op::Sign: return "sign($0)";
+    case Op::Min: return "min($0, $1)";
+    case Op::Max: return "max($0, $1)";
+    case Op::Floor: return "floor($0)";
+    case Op::Fract: return "fract($0)";
+    case Op::Mod: return "mod($0, $1)";
+    case Op::BConst: return "$b";
+    case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Sqr:
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      break;  // infix, above
+  }
+  internal_error("glsl: no point spelling for " + std::string(ir::op_info(in.op).name));
+}
+
+std::string interval_pattern(const ir::Instr& in) {
+  switch (in.op) {
+    case Op::Const: return "$c";
+    case Op::X: return "X";
+    case Op::Y: return "Y";
+    case Op::Z: return "Z";
+    case Op::T: return "vec2(u_time)";
+    case Op::Param: return "$p";
+    case Op::Add: return "iadd($0, $1)";
+    case Op::Sub: return "isub($0, $1)";
+    case Op::Mul: return "imul($0, $1)";
+    case Op::Div: return "idiv($0, $1)";
+    case Op::Neg: return "ineg($0)";
+    case Op::Recip: return "irecip($0)";
+    case Op::Sqr: return "isqr($0)";
+    case Op::Pown:
+      // Powers too large for an int: the whole line (sound, never tight).
+      if (in.iimm > kMaxPown || in.iimm < -kMaxPown) return "ENTIRE";
+      if (in.iimm < 0) return "irecip(ipown($0, " + std::to_string(-in.iimm) + "))";
+      return "ipown($0, $n)";
+    case Op::Pow: return "ipow($0, $1)";
+    case Op::Sqrt: return "isqrt($0)";
+    case Op::Cbrt: return "icbrt($0)";
+    case Op::Exp: return "iexp($0)";
+    case Op::Log: return "ilog($0)";
+    case Op::Sin: return "isin($0)";
+    case Op::Cos: return "icos($0)";
+    case Op::Tan: return "itan($0)";
+    case Op::Atan2: return "iatan2($0, $1)";
+    case Op::Abs: return "iabs($0)";
+    case Op::Sign: return "isign($0)";
+    case Op::Min: return "imin($0, $1)";
+    case Op::Max: return "imax($0, $1)";
+    case Op::Floor: return "ifloor($0)";
+    case Op::Fract: return "ifract($0)";
+    case Op::Mod: return "imod($0, $1)";
+    case Op::Lt: return "ilt($0, $1)";
+    case Op::Le: return "ile($0, $1)";
+    case Op::Gt: return "igt($0, $1)";
+    case Op::Ge: return "ige($0, $1)";
+    case Op::Eq: return "ieq($0, $1)";
+    case Op::Ne: return "ine($0, $1)";
+    case Op::BConst: return "$b";
+    case Op::And: return "tand($0, $1)";
+    case Op::Or: return "tor($0, $1)";
+    case Op::Not: return "tnot($0)";
+    case Op::Select: return "iselect($0, $1, $2)";
+  }
+  internal_error("glsl: bad op");
+}
+
+}  // namespace
+
+std::string float_literal(float v) {
+  if (std::isinf(v)) return v > 0 ? "INF" : "(-INF)";
+  if (std::isnan(v)) internal_error("glsl: NaN literal");
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string param_uniform(const ir::ParamInfo& p) {
+  std::string s = "u_param_";
+  for (char c : p.name) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  return s;
+}
+
+std::string GlslTarget::type_name(ir::ValueType type, Mode mode) const {
+  if (mode == Mode::Point) return type == ir::ValueType::F ? "float" : "bool";
+  return type == ir::ValueType::F ? "vec2" : "int";
+}
+
+std::string GlslTarget::pattern(const ir::Instr& in, Mode mode) const {
+  return mode == Mode::Point ? point_pattern(in) : interval_pattern(in);
+}
+
+// An interval constant is the tightest float enclosure of the double.
+std::string GlslTarget::constant(double value, Mode mode) const {
+  if (mode == Mode::Point) return float_literal(static_cast<float>(value));
+  float lo = ia::float_down(value), hi = ia::float_up(value);
+  // An infinite point means "beyond the largest float" (ia::Interval::point).
+  if (std::isinf(lo) && lo > 0) lo = std::numeric_limits<float>::max();
+  if (std::isinf(hi) && hi < 0) hi = -std::numeric_limits<float>::max();
+  if (lo == hi) return "vec2(" + float_literal(lo) + ")";
+  return "vec2(" + float_literal(lo) + ", " + float_literal(hi) + ")";
+}
+
+std::string GlslTarget::bool_constant(bool value, Mode mode) const {
+  if (mode == Mode::Point) return value ? "true" : "false";
+  return value ? "1" : "0";
+}
+
+std::string GlslTarget::param(std::int64_t index, Mode mode) const {
+  if (index < 0 || static_cast<std::size_t>(index) >= module_.params.size()) internal_error("glsl: param index");
+  const std::string u = param_uniform(module_.params[static_cast<std::size_t>(index)]);
+  return mode == Mode::Point ? u : "vec2(" + u + ")";
+}
+
+}  // namespace csg::backend::glsl

@@ -1,0 +1,87 @@
+// Piecewise interval functions and three-valued logic. A tri-state boolean
+// is an int: 0 false, 1 true (for every pair of points), 2 unknown.
+
+//@ fn iabs requires base
+vec2 iabs(vec2 x) {
+  if (ia_empty(x)) return x;
+  return vec2(x.x >= 0.0 ? x.x : (x.y <= 0.0 ? -x.y : 0.0), max(-x.x, x.y));
+}
+
+//@ fn isign requires base
+vec2 isign(vec2 x) { return ia_empty(x) ? x : sign(x); }
+
+//@ fn imin requires base
+vec2 imin(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : min(a, b); }
+
+//@ fn imax requires base
+vec2 imax(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : max(a, b); }
+
+//@ fn ifloor requires base
+vec2 ifloor(vec2 x) { return ia_empty(x) ? x : floor(x); }
+
+//@ fn ifract requires ia_step
+// x - floor(x) within one integer cell; GLSL's - is not correctly rounded,
+// so both bounds step outward (clamped to [0, 1]). An integer inside: [0, 1].
+vec2 ifract(vec2 x) {
+  if (ia_empty(x)) return x;
+  if (isinf(x.x) || isinf(x.y)) return vec2(0.0, 1.0);
+  float f = floor(x.x);
+  if (floor(x.y) != f) return vec2(0.0, 1.0);
+  precise float lo = x.x - f;
+  precise float hi = x.y - f;
+  return vec2(max(ia_dn(lo, 2), 0.0), min(ia_up(hi, 2), 1.0));
+}
+
+//@ fn imod requires idiv isub imul
+// GLSL mod(x, y) = x - y floor(x / y): X - Y q when floor(X / Y) is one
+// integer q, intersected with the range bound [min(y,0), max(y,0)].
+vec2 imod(vec2 x, vec2 y) {
+  if (ia_empty(x) || ia_empty(y) || (y.x == 0.0 && y.y == 0.0)) return EMPTY;
+  vec2 range = vec2(min(y.x, 0.0), max(y.y, 0.0));
+  vec2 q = floor(idiv(x, y));
+  if (q.x != q.y || isinf(q.x)) return range;
+  vec2 r = isub(x, imul(y, vec2(q.x)));
+  r = vec2(max(r.x, range.x), min(r.y, range.y));
+  return ia_empty(r) ? range : r;
+}
+
+//@ fn ilt requires base
+int ilt(vec2 a, vec2 b) {
+  if (ia_empty(a) || ia_empty(b)) return 2;
+  return a.y < b.x ? 1 : (a.x >= b.y ? 0 : 2);
+}
+
+//@ fn ile requires base
+int ile(vec2 a, vec2 b) {
+  if (ia_empty(a) || ia_empty(b)) return 2;
+  return a.y <= b.x ? 1 : (a.x > b.y ? 0 : 2);
+}
+
+//@ fn igt requires ilt
+int igt(vec2 a, vec2 b) { return ilt(b, a); }
+
+//@ fn ige requires ile
+int ige(vec2 a, vec2 b) { return ile(b, a); }
+
+//@ fn ieq requires base
+int ieq(vec2 a, vec2 b) {
+  if (ia_empty(a) || ia_empty(b)) return 2;
+  if (a.x == a.y && b.x == b.y && a.x == b.x) return 1;
+  return (a.y < b.x || b.y < a.x) ? 0 : 2;
+}
+
+//@ fn tnot
+int tnot(int a) { return a == 2 ? 2 : 1 - a; }
+
+//@ fn ine requires ieq tnot
+int ine(vec2 a, vec2 b) { return tnot(ieq(a, b)); }
+
+//@ fn tand
+int tand(int a, int b) { return (a == 0 || b == 0) ? 0 : ((a == 1 && b == 1) ? 1 : 2); }
+
+//@ fn tor
+int tor(int a, int b) { return (a == 1 || b == 1) ? 1 : ((a == 0 && b == 0) ? 0 : 2); }
+
+//@ fn iselect
+// Unknown: the hull of both branches (empty is (+inf, -inf), so no special case).
+vec2 iselect(int c, vec2 a, vec2 b) { return c == 1 ? a : (c == 0 ? b : vec2(min(a.x, b.x), max(a.y, b.y))); }

@@ -1,0 +1,84 @@
+#include "runtime/render/reference/ray_cast.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace csg::render {
+
+namespace {
+using I = ia::Interval<double>;
+
+// The ray's coordinate over [a, b]: o + [a, b] d, outward rounded.
+I coordinate(double o, double d, I seg) { return I::point(o) + seg * I::point(d); }
+}  // namespace
+
+std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min) {
+  const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  const double d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
+  double t0 = t_min, t1 = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (!(t0 <= t1)) return std::nullopt;
+  return Span{t0, t1};
+}
+
+RayCaster::RayCaster(const ir::Function& fn, std::vector<double> params, double time)
+    : fn_(&fn), params_(std::move(params)), time_(time), box_(fn) {
+  stack_.reserve(64);
+}
+
+bool RayCaster::may_hold_zero(const Ray& ray, double a, double b) {
+  const I seg = I::of(a, b);
+  I f = box_.eval(coordinate(ray.origin.x, ray.dir.x, seg), coordinate(ray.origin.y, ray.dir.y, seg),
+                  coordinate(ray.origin.z, ray.dir.z, seg), time_, params_);
+  if (std::isnan(f.lo) || std::isnan(f.hi)) return true;  // NaN never drops
+  return !f.is_empty() && f.contains_zero();
+}
+
+CastResult RayCaster::cast(const Ray& ray, const CastOptions& options) {
+  CastResult r;
+  std::optional<Span> span = clip_to_box(ray, fn_->bounds_lo, fn_->bounds_hi, options.t_min);
+  if (!span) return r;
+  // Depth-first, near half first: segments are visited in order along the
+  // ray, so the next one always starts where the dropped one ended and only
+  // the far ends need a stack.
+  double a = span->t0, b = span->t1;
+  stack_.clear();
+  while (r.evals < options.max_steps) {
+    ++r.evals;
+    if (!may_hold_zero(ray, a, b)) {
+      if (stack_.empty()) return r;
+      a = b;
+      b = stack_.back();
+      stack_.pop_back();
+      continue;
+    }
+    const double m = 0.5 * (a + b);
+    if (b - a <= options.eps || m <= a || m >= b) {
+      r.hit = RayHit{m, false};
+      return r;
+    }
+    stack_.push_back(b);
+    b = m;
+  }
+  // The cap: a conservative hit in the segment it would evaluate next.
+  r.hit = RayHit{0.5 * (a + b), true};
+  return r;
+}
+
+std::optional<RayHit> cast_ray(const Ray& ray, const ir::Function& fn, const CastOptions& options,
+                               std::span<const double> params, double time) {
+  RayCaster caster(fn, std::vector<double>(params.begin(), params.end()), time);
+  return caster.cast(ray, options).hit;
+}
+
+}  // namespace csg::render

@@ -1,0 +1,59 @@
+#pragma once
+// One ray against one scene by depth-first interval bisection
+// (docs/rendering.md, "Ray casting by interval bisection"), in double.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "compiler/ir/interpreter.hpp"
+#include "runtime/render/camera.hpp"
+
+namespace csg::render {
+
+struct RayHit {
+  double t = 0;         // distance along the unit ray
+  bool capped = false;  // the max_steps cap answered (a conservative hit)
+};
+
+struct CastResult {
+  std::optional<RayHit> hit;
+  std::int64_t evals = 0;  // interval evaluations used
+};
+
+struct CastOptions {
+  double eps = 0x1p-16;
+  int max_steps = 20000;
+  double t_min = 0;  // the ray starts here (transparency layers, offsets)
+};
+
+// The ray's parameter range inside the box [lo, hi] (slab test), with
+// t >= t_min; nullopt when it misses the box.
+struct Span {
+  double t0, t1;
+};
+std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min);
+
+// Owns the evaluators (not thread-safe: one per thread).
+class RayCaster {
+ public:
+  RayCaster(const ir::Function& fn, std::vector<double> params, double time);
+  CastResult cast(const Ray& ray, const CastOptions& options);
+  // Whether the field's interval extension over the segment [a, b] of the
+  // ray may hold 0 (NaN bounds may; empty does not).
+  bool may_hold_zero(const Ray& ray, double a, double b);
+  const ir::Function& function() const { return *fn_; }
+
+ private:
+  const ir::Function* fn_;
+  std::vector<double> params_;
+  double time_;
+  ir::BoxEvaluator<double> box_;
+  std::vector<double> stack_;  // far ends of the segments still to visit
+};
+
+// One-shot convenience for tests (builds the evaluators per call).
+std::optional<RayHit> cast_ray(const Ray& ray, const ir::Function& fn, const CastOptions& options,
+                               std::span<const double> params = {}, double time = 0);
+
+}  // namespace csg::render

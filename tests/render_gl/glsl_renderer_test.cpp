@@ -1,0 +1,127 @@
+// render_glsl end to end: a sphere scene through the compiler, the GLSL
+// backend and OSMesa, against the analytic hit mask and depth.
+#include "runtime/render/osmesa/glsl_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "compiler/driver/driver.hpp"
+
+namespace csg::render {
+namespace {
+
+constexpr const char* kSphereScene = R"(import primitives;
+param radius = 1 in [0.5, 1.5];
+let gold = material(color: vec3(1.0, 0.8, 0.2));
+scene main bounds(vec3(-1.6), vec3(1.6)) = paint(sphere(r: radius), gold);
+scene timed bounds(vec3(-1.6), vec3(1.6)) = paint(sphere(r: 0.6 + 0.3 * t), gold);
+)";
+
+class GlslRenderer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string why;
+    ASSERT_TRUE(osmesa_available(&why)) << "OSMesa GL 4.5 core context unavailable: " << why;
+    comp = driver::compile_text("sphere.csg", kSphereScene, {});
+    ASSERT_TRUE(comp->ok());
+    job.module = &*comp->module;
+    job.scene = driver::select_scene(*comp, "main");
+    ASSERT_NE(job.scene, nullptr);
+    job.width = 64;
+    job.height = 64;
+    job.camera.eye = {0.4, 1.1, 3.2};
+    job.camera.fov_deg = 45;
+  }
+
+  // Compares `img` with the sphere of radius r; returns the hit count.
+  int expect_sphere(const image::Image& img, double r) {
+    const CameraFrame f = camera_frame(job.camera);
+    int hits = 0;
+    for (int j = 0; j < img.height; ++j)
+      for (int i = 0; i < img.width; ++i) {
+        const Ray ray = primary_ray(f, img.width, img.height, i, j);
+        const double b = dot(ray.origin, ray.dir);
+        const double disc = b * b - (dot(ray.origin, ray.origin) - r * r);
+        if (std::fabs(disc) < 1e-2) continue;  // the silhouette: float vs double
+        const std::size_t p = img.index(i, j);
+        const bool hit = disc > 0;
+        EXPECT_EQ(img.hit(i, j), hit) << i << "," << j;
+        if (!hit) {
+          EXPECT_TRUE(std::isinf(img.depth[p])) << i << "," << j;
+          continue;
+        }
+        ++hits;
+        const double t = -b - std::sqrt(disc);
+        EXPECT_NEAR(img.depth[p], t, 1e-3) << i << "," << j;
+        const Vec3 n = normalize(ray.origin + t * ray.dir);
+        EXPECT_NEAR(img.normal[3 * p + 0], n.x, 2e-2) << i << "," << j;
+        EXPECT_NEAR(img.normal[3 * p + 1], n.y, 2e-2) << i << "," << j;
+        EXPECT_NEAR(img.normal[3 * p + 2], n.z, 2e-2) << i << "," << j;
+        EXPECT_EQ(img.material[p], 1u) << i << "," << j;
+        EXPECT_EQ(img.rgba[4 * p + 3], 1.0f) << i << "," << j;
+      }
+    return hits;
+  }
+
+  std::unique_ptr<driver::Compilation> comp;
+  RenderJob job;
+};
+
+TEST_F(GlslRenderer, SphereMatchesTheAnalyticHitMaskAndDepth) {
+  GlRenderStats stats;
+  const image::Image img = render_glsl(job, &stats);
+  ASSERT_EQ(img.width, 64);
+  ASSERT_EQ(img.height, 64);
+  EXPECT_GT(expect_sphere(img, 1.0), 500);
+  EXPECT_EQ(stats.capped_rays, 0);
+  EXPECT_GT(stats.total_steps, 0);
+  EXPECT_NE(stats.gl_version.find("4.5"), std::string::npos) << stats.gl_version;
+  EXPECT_FALSE(stats.gl_renderer.empty());
+}
+
+TEST_F(GlslRenderer, ParamsReachTheShader) {
+  job.params = {0.7};
+  EXPECT_GT(expect_sphere(render_glsl(job), 0.7), 200);
+}
+
+TEST_F(GlslRenderer, TheStepCapIsCounted) {
+  job.max_steps = 3;
+  GlRenderStats stats;
+  render_glsl(job, &stats);
+  EXPECT_GT(stats.capped_rays, 0);
+}
+
+TEST_F(GlslRenderer, TimeReachesTheShader) {
+  job.scene = driver::select_scene(*comp, "timed");
+  ASSERT_NE(job.scene, nullptr);
+  job.t = 1;
+  EXPECT_GT(expect_sphere(render_glsl(job), 0.9), 300);
+}
+
+// Shadows, reflection rays and transparency compile, and the renderer knows
+// every uniform they add; the hit mask does not change.
+TEST_F(GlslRenderer, EveryEffectBuildsAndKeepsTheHitMask) {
+  job.effects.shadows = true;
+  job.effects.reflections = 2;
+  job.effects.transparency = 0.4;
+  const image::Image img = render_glsl(job);
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i) {
+      const Ray ray = primary_ray(camera_frame(job.camera), img.width, img.height, i, j);
+      const double b = dot(ray.origin, ray.dir);
+      const double disc = b * b - (dot(ray.origin, ray.origin) - 1);
+      if (std::fabs(disc) > 1e-2) {
+        EXPECT_EQ(img.hit(i, j), disc > 0) << i << "," << j;
+      }
+    }
+}
+
+TEST_F(GlslRenderer, RejectsAWrongParamCount) {
+  job.params = {0.7, 0.8};
+  EXPECT_THROW(render_glsl(job), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace csg::render

@@ -1,0 +1,198 @@
+// csgc bench FILE --eps-sweep 2^-8:2^-20: the speed/accuracy trade of the
+// bisection epsilon. Each epsilon is rendered several times (the median is
+// reported; compile time apart), compared with a finer reference render of
+// the same backend, and written as CSV plus a gnuplot PNG of time against error.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/driver.hpp"
+#include "runtime/image/compare.hpp"
+#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/osmesa/glsl_renderer.hpp"
+#include "runtime/render/reference/render_reference.hpp"
+#include "tools/csgc/batch_input.hpp"
+#include "tools/csgc/commands.hpp"
+#include "tools/csgc/render_options.hpp"
+
+namespace csg::cli {
+namespace {
+
+struct BenchArgs {
+  RenderArgs render;
+  std::string sweep = "2^-8:2^-20";
+  int runs = 3;
+  std::string csv;
+  std::string plot;
+};
+
+struct Timed {
+  image::Image img;
+  double render_ms = 0;   // rendering only
+  double compile_ms = 0;  // shader compile + JIT (glsl), 0 for the reference
+  long long capped = 0;
+};
+
+// The exponents of "2^A:2^B[:S]" (S the step in the exponent, default 1).
+bool parse_sweep(const std::string& text, std::vector<int>& exps) {
+  std::vector<std::string> parts;
+  std::size_t pos = 0;
+  while (true) {
+    auto colon = text.find(':', pos);
+    parts.push_back(text.substr(pos, colon - pos));
+    if (colon == std::string::npos) break;
+    pos = colon + 1;
+  }
+  if (parts.size() < 2 || parts.size() > 3) return false;
+  int e[2];
+  for (int k = 0; k < 2; ++k) {
+    if (parts[static_cast<std::size_t>(k)].rfind("2^", 0) != 0) return false;
+    auto v = parse_number(parts[static_cast<std::size_t>(k)].substr(2));
+    if (!v || *v != std::floor(*v) || std::abs(*v) > 40) return false;
+    e[k] = static_cast<int>(*v);
+  }
+  int step = 1;
+  if (parts.size() == 3) {
+    auto v = parse_number(parts[2]);
+    if (!v || *v != std::floor(*v) || *v < 1 || *v > 40) return false;
+    step = static_cast<int>(*v);
+  }
+  int dir = e[1] < e[0] ? -1 : 1;
+  for (int x = e[0]; dir * (e[1] - x) >= 0; x += dir * step) exps.push_back(x);
+  return !exps.empty() && exps.size() <= 64;
+}
+
+Timed render_once(const render::RenderJob& job, const std::string& backend) {
+  Timed r;
+  if (backend == "reference") {
+    render::RenderStats st;
+    r.img = render::render_reference(job, &st);
+    r.render_ms = st.seconds * 1000;
+    r.capped = st.capped_primary;
+  } else {
+    render::GlRenderStats st;
+    r.img = render::render_glsl(job, &st);
+    r.render_ms = st.render_ms + st.readback_ms;
+    r.compile_ms = st.compile_ms;
+    r.capped = st.capped_rays;
+  }
+  return r;
+}
+
+bool write_plot(const std::string& csv, const std::string& png, const std::string& title) {
+  std::string script = png + ".gp";
+  {
+    std::ofstream gp(script);
+    gp << "set terminal pngcairo size 900,600\n"
+       << "set output '" << png << "'\n"
+       << "set datafile separator ','\n"
+       << "set title '" << title << "' noenhanced\n"
+       << "set xlabel 'render time per frame (ms, median)'\n"
+       << "set ylabel 'depth RMS error vs the fine reference'\n"
+       << "set y2label 'hit-mask mismatch (fraction of pixels)'\n"
+       << "set logscale y\nset logscale y2\nset ytics nomirror\nset y2tics\nset grid\n"
+       << "set key top right\n"
+       << "plot '" << csv << "' skip 1 using 3:($7>0?$7:1e-12) with linespoints pt 7 title 'depth RMS', "
+       << "'' skip 1 using 3:($7>0?$7:1e-12):(sprintf('2^{%d}', $2)) with labels offset 1,1 notitle, "
+       << "'' skip 1 using 3:($6>0?$6:1e-9) axes x1y2 with linespoints pt 5 title 'mask mismatch'\n";
+  }
+  std::string cmd = "gnuplot '" + script + "' 2>&1";
+  int rc = std::system(cmd.c_str());
+  std::remove(script.c_str());
+  return rc == 0;
+}
+
+int run_bench(const BenchArgs& a) {
+  std::vector<int> exps;
+  if (!parse_sweep(a.sweep, exps)) {
+    std::cerr << "csgc: error: --eps-sweep '" << a.sweep << "': expected 2^A:2^B[:STEP] (|A|, |B| <= 40)\n";
+    return kUsageError;
+  }
+  if (a.render.backend == "glsl") {
+    std::string why;
+    if (!render::osmesa_available(&why)) {
+      std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
+      return kUserError;
+    }
+  }
+  auto c = driver::compile_file(a.render.file, {});
+  if (!c->ok()) {
+    c->diags.print(std::cerr);
+    return kUserError;
+  }
+  auto job = make_job(*c, a.render);
+  if (!job) return kUserError;
+  std::string stem = a.render.file.substr(a.render.file.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.rfind('.'));
+  std::string csv = a.csv.empty() ? "bench-" + stem + ".csv" : a.csv;
+  std::string png = a.plot.empty() ? csv.substr(0, csv.rfind('.')) + ".png" : a.plot;
+
+  int finest = *std::min_element(exps.begin(), exps.end());
+  render::RenderJob fine = *job;
+  fine.eps = std::ldexp(1.0, finest - 2);
+  std::cerr << "reference: " << a.render.backend << " at eps 2^" << finest - 2 << "\n";
+  Timed ref = render_once(fine, a.render.backend);
+
+  std::ofstream out(csv);
+  if (!out) {
+    std::cerr << "csgc: error: cannot write '" << csv << "'\n";
+    return kUserError;
+  }
+  out << "eps,log2_eps,median_ms,min_ms,compile_ms,mask_mismatch,depth_rms,depth_max,normal_mean_deg,"
+         "normal_max_deg,capped_rays\n";
+  for (std::size_t k = 0; k < exps.size(); ++k) {
+    job->eps = std::ldexp(1.0, exps[k]);
+    std::vector<double> times;
+    Timed last;
+    double compile_ms = 0;
+    for (int r = 0; r < a.runs; ++r) {
+      last = render_once(*job, a.render.backend);
+      times.push_back(last.render_ms);
+      compile_ms = std::max(compile_ms, last.compile_ms);
+    }
+    std::sort(times.begin(), times.end());
+    double median = times[times.size() / 2];
+    image::CompareResult cmp = image::compare(ref.img, last.img);
+    const image::CompareStats& s = cmp.stats;
+    char line[512];
+    std::snprintf(line, sizeof line, "%.9g,%d,%.3f,%.3f,%.1f,%.6g,%.6g,%.6g,%.4g,%.4g,%lld", job->eps, exps[k],
+                  median, times.front(), compile_ms, s.mask_mismatch, s.depth_rms, s.depth_max, s.normal_mean_deg,
+                  s.normal_max_deg, last.capped);
+    out << line << "\n";
+    out.flush();
+    std::fprintf(stderr, "[%zu/%zu] eps 2^%d: %.1f ms (median of %d), mask mismatch %.4g, depth RMS %.3g\n", k + 1,
+                 exps.size(), exps[k], median, a.runs, s.mask_mismatch, s.depth_rms);
+  }
+  out.close();
+  std::cerr << "wrote " << csv << "\n";
+  if (!write_plot(csv, png, stem + " (" + a.render.backend + ", " + a.render.size + ")")) {
+    std::cerr << "csgc: error: gnuplot failed; the CSV is complete (" << csv << ")\n";
+    return kUserError;
+  }
+  std::cerr << "wrote " << png << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+Runner add_bench_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "Measure render time against accuracy over a sweep of epsilons");
+  auto a = std::make_shared<BenchArgs>();
+  add_render_options(*cmd, a->render);
+  cmd->add_option("--eps-sweep", a->sweep, "Epsilons 2^A:2^B[:STEP] (exponent step, default 1)")
+      ->capture_default_str();
+  cmd->add_option("--runs", a->runs, "Renders per epsilon (the median is reported)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_option("--csv", a->csv, "CSV output (default bench-NAME.csv)");
+  cmd->add_option("--plot", a->plot, "PNG plot output (default: the CSV's name with .png)");
+  return [a] { return run_bench(*a); };
+}
+
+}  // namespace csg::cli

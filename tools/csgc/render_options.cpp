@@ -1,0 +1,101 @@
+#include "tools/csgc/render_options.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include "tools/csgc/batch_input.hpp"
+#include "tools/csgc/evaluator.hpp"
+
+namespace csg::cli {
+
+void add_render_options(CLI::App& cmd, RenderArgs& a) {
+  cmd.add_option("file", a.file, "The .csg (or .csgir) file")->required();
+  cmd.add_option("--scene", a.scene, "The scene (default: 'main', else the only one)");
+  cmd.add_option("--size", a.size, "Image size WxH")->capture_default_str();
+  cmd.add_option("--eps", a.eps, "Bisection epsilon along the ray (a number or 2^N)")->capture_default_str();
+  cmd.add_option("--shadow-eps", a.shadow_eps, "Epsilon of shadow rays")->capture_default_str();
+  cmd.add_option("--max-steps", a.max_steps, "Interval evaluations per ray before the cap answers a hit")
+      ->check(CLI::Range(1, 100000000))->capture_default_str();
+  cmd.add_option("--camera", a.camera, "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG (any subset; default frames the bounds)");
+  cmd.add_option("--t", a.t, "Time (the 4th coordinate)")->capture_default_str();
+  cmd.add_option("--param", a.params, "Set a parameter: NAME=VALUE (repeatable)");
+  cmd.add_flag("--shadows", a.shadows, "Cast shadow rays");
+  cmd.add_option("--reflections", a.reflections, "Reflection rays per pixel chain")->check(CLI::Range(0, 16));
+  cmd.add_option("--transparency", a.transparency, "Alpha of surfaces whose material sets none (0 = opaque)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_flag("--gradient-shading", a.gradient_shading, "Color by the surface normal (the paper's gradient shading)");
+  cmd.add_option("--backend", a.backend, "glsl (OSMesa, headless) or reference (CPU, double precision)")
+      ->check(CLI::IsMember({"glsl", "reference"}))->capture_default_str();
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+  auto x = text.find('x');
+  if (x == std::string::npos) return false;
+  auto a = parse_number(text.substr(0, x));
+  auto b = parse_number(text.substr(x + 1));
+  if (!a || !b || *a != std::floor(*a) || *b != std::floor(*b) || *a < 1 || *b < 1 || *a > 16384 || *b > 16384)
+    return false;
+  w = static_cast<int>(*a);
+  h = static_cast<int>(*b);
+  return true;
+}
+
+std::optional<double> parse_eps(const std::string& text) {
+  std::optional<double> v;
+  if (text.rfind("2^", 0) == 0) {
+    auto e = parse_number(text.substr(2));
+    if (e && *e == std::floor(*e) && std::abs(*e) <= 60) v = std::ldexp(1.0, static_cast<int>(*e));
+  } else {
+    v = parse_number(text);
+  }
+  if (!v || !std::isfinite(*v) || *v <= 0) return std::nullopt;
+  return v;
+}
+
+std::optional<render::RenderJob> make_job(driver::Compilation& c, const RenderArgs& a) {
+  const ir::Function* scene = driver::select_scene(c, a.scene);
+  if (!scene) {
+    c.diags.print(std::cerr);
+    return std::nullopt;
+  }
+  render::RenderJob job;
+  job.module = &*c.module;
+  job.scene = scene;
+  if (!parse_size(a.size, job.width, job.height)) {
+    std::cerr << "csgc: error: --size '" << a.size << "': expected WxH, each 1..16384\n";
+    return std::nullopt;
+  }
+  auto eps = parse_eps(a.eps);
+  auto shadow_eps = parse_eps(a.shadow_eps);
+  if (!eps || !shadow_eps) {
+    std::cerr << "csgc: error: --" << (eps ? "shadow-eps" : "eps") << " '" << (eps ? a.shadow_eps : a.eps)
+              << "': expected a positive number or 2^N\n";
+    return std::nullopt;
+  }
+  job.eps = *eps;
+  job.shadow_eps = *shadow_eps;
+  job.max_steps = a.max_steps;
+  job.t = a.t;
+  std::string error;
+  auto params = resolve_params(*c.module, a.params, error);
+  if (!params) {
+    std::cerr << "csgc: error: " << error << "\n";
+    return std::nullopt;
+  }
+  job.params = std::move(*params);
+  job.camera = render::default_camera(scene->bounds_lo, scene->bounds_hi, job.width, job.height);
+  if (!a.camera.empty()) {
+    auto cam = render::parse_camera(a.camera, job.camera, error);
+    if (!cam) {
+      std::cerr << "csgc: error: " << error << "\n";
+      return std::nullopt;
+    }
+    job.camera = *cam;
+  }
+  job.effects.shadows = a.shadows;
+  job.effects.reflections = a.reflections;
+  job.effects.transparency = a.transparency;
+  return job;
+}
+
+}  // namespace csg::cli
