@@ -102,7 +102,10 @@ class Tracer {
     const ir::MaterialInfo& m = s_.module->materials[hit.material];
     const Vec3 offset = hit.p + (2 * s_.job->eps) * hit.n;
     double vis = 1;
-    if (fx.shadows && trace(Ray{offset, s_.light}, 0, s_.job->shadow_eps)) vis = 0;
+    // Shadow rays start 2 shadow_eps off the surface: their coarse segments
+    // near the origin must not enclose the surface they leave.
+    const Vec3 shadow_origin = hit.p + (2 * s_.job->shadow_eps) * hit.n;
+    if (fx.shadows && trace(Ray{shadow_origin, s_.light}, 0, s_.job->shadow_eps)) vis = 0;
     Vec3 color = blinn_phong(m, hit.n, ray.dir, s_.light, vis);
     double r = m.reflect;
     if (fx.reflections > 0 && r == 0) r = kDefaultReflect;
