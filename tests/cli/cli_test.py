@@ -115,5 +115,31 @@ with tempfile.TemporaryDirectory() as tmp:
     check("material", ["eval", os.path.join(ROOT, "examples/paper/fig5_sesc.csg"), "--point", "0", "0", "0",
                        "--material"], 0)
 
+    # render and bench (tiny images: these check the command line, not the renderers).
+    png = os.path.join(tmp, "s.png")
+    exr = os.path.join(tmp, "s.exr")
+    for sub in ["render", "bench"]:
+        check(f"{sub} --help", [sub, "--help"], 0, out_has="Usage")
+    check("render reference png", ["render", SPHERE, "-o", png, "--size", "16x8", "--backend", "reference"], 0)
+    check("render wrote png", ["eval", "--expr", "x", "--point", str(int(os.path.getsize(png) > 0)), "0", "0"], 0,
+          out="1\n")
+    check("render glsl exr", ["render", SPHERE, "-o", exr, "--size", "16x16", "--stats"], 0, err_has="glsl")
+    check("render bad extension", ["render", SPHERE, "-o", os.path.join(tmp, "s.jpg")], 2, err_has=".png or .exr")
+    check("render bad size", ["render", SPHERE, "-o", png, "--size", "0x10"], 1, err_has="--size")
+    check("render bad eps", ["render", SPHERE, "-o", png, "--eps", "-1"], 1, err_has="--eps")
+    check("render eps as power", ["render", SPHERE, "-o", png, "--size", "8x8", "--eps", "2^-10",
+                                  "--backend", "reference"], 0)
+    check("render bad camera", ["render", SPHERE, "-o", png, "--camera", "eye=0,0,0,at=0,0,0"], 1, err_has="--camera")
+    check("render bad camera key", ["render", SPHERE, "-o", png, "--camera", "pos=1,2,3"], 1, err_has="unknown key")
+    check("render error in file", ["render", bad, "-o", png], 1, err_has="[unknown-name]")
+    check("render unwritable", ["render", SPHERE, "-o", os.path.join(tmp, "no/dir/x.png"), "--size", "8x8",
+                                "--backend", "reference"], 1)
+    csv = os.path.join(tmp, "b.csv")
+    check("bench tiny sweep", ["bench", SPHERE, "--size", "16x16", "--eps-sweep", "2^-4:2^-6", "--runs", "1",
+                               "--csv", csv, "--backend", "reference"], 0, err_has="[3/3]")
+    check("bench csv rows", ["eval", "--expr", "x", "--point", str(len(open(csv).read().splitlines())), "0", "0"],
+          0, out="4\n")
+    check("bench bad sweep", ["bench", SPHERE, "--eps-sweep", "1e-3:1e-5"], 2, err_has="--eps-sweep")
+
 print(f"{count - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -98,6 +98,7 @@ bool write_plot(const std::string& csv, const std::string& png, const std::strin
        << "set ylabel 'depth RMS error vs the fine reference'\n"
        << "set y2label 'hit-mask mismatch (fraction of pixels)'\n"
        << "set logscale y\nset logscale y2\nset ytics nomirror\nset y2tics\nset grid\n"
+       << "set format y '%g'\nset format y2 '%g'\n"
        << "set key top right\n"
        << "plot '" << csv << "' skip 1 using 3:($7>0?$7:1e-12) with linespoints pt 7 title 'depth RMS', "
        << "'' skip 1 using 3:($7>0?$7:1e-12):(sprintf('2^{%d}', $2)) with labels offset 1,1 notitle, "
@@ -116,6 +117,8 @@ int run_bench(const BenchArgs& a) {
     return kUsageError;
   }
   if (a.render.backend == "glsl") {
+    // Honest compile times: Mesa would otherwise reuse its disk cache.
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     std::string why;
     if (!render::osmesa_available(&why)) {
       std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
