@@ -13,11 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/driver/driver.hpp"
 #include "runtime/image/compare.hpp"
-#include "runtime/render/osmesa/gl_context.hpp"
-#include "runtime/render/osmesa/glsl_renderer.hpp"
-#include "runtime/render/reference/render_reference.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/render_options.hpp"
@@ -31,13 +27,6 @@ struct BenchArgs {
   int runs = 3;
   std::string csv;
   std::string plot;
-};
-
-struct Timed {
-  image::Image img;
-  double render_ms = 0;   // rendering only
-  double compile_ms = 0;  // shader compile + JIT (glsl), 0 for the reference
-  long long capped = 0;
 };
 
 // The exponents of "2^A:2^B[:S]" (S the step in the exponent, default 1).
@@ -67,23 +56,6 @@ bool parse_sweep(const std::string& text, std::vector<int>& exps) {
   int dir = e[1] < e[0] ? -1 : 1;
   for (int x = e[0]; dir * (e[1] - x) >= 0; x += dir * step) exps.push_back(x);
   return !exps.empty() && exps.size() <= 64;
-}
-
-Timed render_once(const render::RenderJob& job, const std::string& backend) {
-  Timed r;
-  if (backend == "reference") {
-    render::RenderStats st;
-    r.img = render::render_reference(job, &st);
-    r.render_ms = st.seconds * 1000;
-    r.capped = st.capped_primary;
-  } else {
-    render::GlRenderStats st;
-    r.img = render::render_glsl(job, &st);
-    r.render_ms = st.render_ms + st.readback_ms;
-    r.compile_ms = st.compile_ms;
-    r.capped = st.capped_rays;
-  }
-  return r;
 }
 
 bool write_plot(const std::string& csv, const std::string& png, const std::string& title) {
@@ -116,22 +88,11 @@ int run_bench(const BenchArgs& a) {
     std::cerr << "csgc: error: --eps-sweep '" << a.sweep << "': expected 2^A:2^B[:STEP] (|A|, |B| <= 40)\n";
     return kUsageError;
   }
-  if (a.render.backend == "glsl") {
-    // Honest compile times: Mesa would otherwise reuse its disk cache.
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-    std::string why;
-    if (!render::osmesa_available(&why)) {
-      std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
-      return kUserError;
-    }
-  }
-  auto c = driver::compile_file(a.render.file, {});
-  if (!c->ok()) {
-    c->diags.print(std::cerr);
-    return kUserError;
-  }
-  auto job = make_job(*c, a.render);
-  if (!job) return kUserError;
+  // Honest compile times: Mesa would otherwise reuse its disk cache.
+  if (a.render.backend == "glsl") setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+  auto prepared = prepare_render(a.render);
+  if (!prepared) return kUserError;
+  render::RenderJob* job = &prepared->job;
   std::string stem = a.render.file.substr(a.render.file.find_last_of('/') + 1);
   stem = stem.substr(0, stem.rfind('.'));
   std::string csv = a.csv.empty() ? "bench-" + stem + ".csv" : a.csv;
@@ -141,7 +102,8 @@ int run_bench(const BenchArgs& a) {
   render::RenderJob fine = *job;
   fine.eps = std::ldexp(1.0, finest - 2);
   std::cerr << "reference: " << a.render.backend << " at eps 2^" << finest - 2 << "\n";
-  Timed ref = render_once(fine, a.render.backend);
+  auto ref = render_frame(fine, a.render.backend);
+  if (!ref) return kUserError;
 
   std::ofstream out(csv);
   if (!out) {
@@ -153,21 +115,23 @@ int run_bench(const BenchArgs& a) {
   for (std::size_t k = 0; k < exps.size(); ++k) {
     job->eps = std::ldexp(1.0, exps[k]);
     std::vector<double> times;
-    Timed last;
+    Frame last;
     double compile_ms = 0;
     for (int r = 0; r < a.runs; ++r) {
-      last = render_once(*job, a.render.backend);
+      auto frame = render_frame(*job, a.render.backend);
+      if (!frame) return kUserError;
+      last = std::move(*frame);
       times.push_back(last.render_ms);
       compile_ms = std::max(compile_ms, last.compile_ms);
     }
     std::sort(times.begin(), times.end());
     double median = times[times.size() / 2];
-    image::CompareResult cmp = image::compare(ref.img, last.img);
+    image::CompareResult cmp = image::compare(ref->image, last.image);
     const image::CompareStats& s = cmp.stats;
     char line[512];
     std::snprintf(line, sizeof line, "%.9g,%d,%.3f,%.3f,%.1f,%.6g,%.6g,%.6g,%.4g,%.4g,%lld", job->eps, exps[k],
                   median, times.front(), compile_ms, s.mask_mismatch, s.depth_rms, s.depth_max, s.normal_mean_deg,
-                  s.normal_max_deg, last.capped);
+                  s.normal_max_deg, last.capped_rays);
     out << line << "\n";
     out.flush();
     std::fprintf(stderr, "[%zu/%zu] eps 2^%d: %.1f ms (median of %d), mask mismatch %.4g, depth RMS %.3g\n", k + 1,

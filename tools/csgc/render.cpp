@@ -1,16 +1,10 @@
 // csgc render FILE -o OUT.png|OUT.exr: ray-casts a scene by interval
 // bisection with the GLSL backend (OSMesa, headless) or the CPU reference.
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "compiler/driver/driver.hpp"
 #include "runtime/image/io.hpp"
-#include "runtime/render/osmesa/gl_context.hpp"
-#include "runtime/render/osmesa/glsl_renderer.hpp"
-#include "runtime/render/reference/render_reference.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/render_options.hpp"
 
@@ -42,49 +36,18 @@ int run_render(const RenderCommandArgs& a) {
     std::cerr << "csgc: error: -o '" << a.output << "': the output must end in .png or .exr\n";
     return kUsageError;
   }
-  auto c = driver::compile_file(a.render.file, {});
-  if (!c->ok()) {
-    c->diags.print(std::cerr);
-    return kUserError;
-  }
-  auto job = make_job(*c, a.render);
-  if (!job) return kUserError;
-  image::Image img;
-  std::string summary;
-  if (a.render.backend == "reference") {
-    render::RenderStats st;
-    img = render::render_reference(*job, &st);
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "reference: %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
-                  st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
-                  static_cast<long long>(st.capped_rays));
-    summary = buf;
-  } else {
-    std::string why;
-    if (!render::osmesa_available(&why)) {
-      std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
-      return kUserError;
-    }
-    render::GlRenderStats st;
-    try {
-      img = render::render_glsl(*job, &st);
-    } catch (const render::gl::GlError& e) {
-      std::cerr << "csgc: error: OpenGL (OSMesa) failed: " << e.what() << "\n";
-      return kUserError;
-    }
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "glsl (%s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
-                  st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
-                  static_cast<long long>(st.capped_rays));
-    summary = buf;
-  }
+  auto prepared = prepare_render(a.render);
+  if (!prepared) return kUserError;
+  auto frame = render_frame(prepared->job, a.render.backend);
+  if (!frame) return kUserError;
+  image::Image& img = frame->image;
   if (a.render.gradient_shading) shade_by_gradient(img);
   image::WriteResult w = image::write_image(a.output, img);
   if (!w.ok()) {
     std::cerr << "csgc: error: " << w.error << "\n";
     return kUserError;
   }
-  if (a.stats) std::cerr << summary << "\n";
+  if (a.stats) std::cerr << frame->summary << "\n";
   return kOk;
 }
 

@@ -1,8 +1,12 @@
 #include "tools/csgc/render_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
+#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/osmesa/glsl_renderer.hpp"
+#include "runtime/render/reference/render_reference.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/evaluator.hpp"
 
@@ -96,6 +100,56 @@ std::optional<render::RenderJob> make_job(driver::Compilation& c, const RenderAr
   job.effects.reflections = a.reflections;
   job.effects.transparency = a.transparency;
   return job;
+}
+
+std::optional<PreparedRender> prepare_render(const RenderArgs& a) {
+  if (a.backend == "glsl") {
+    std::string why;
+    if (!render::osmesa_available(&why)) {
+      std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
+      return std::nullopt;
+    }
+  }
+  PreparedRender p;
+  p.compilation = driver::compile_file(a.file, {});
+  if (!p.compilation->ok()) {
+    p.compilation->diags.print(std::cerr);
+    return std::nullopt;
+  }
+  auto job = make_job(*p.compilation, a);
+  if (!job) return std::nullopt;
+  p.job = *job;
+  return p;
+}
+
+std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend) {
+  Frame f;
+  char line[256];
+  if (backend == "reference") {
+    render::RenderStats st;
+    f.image = render::render_reference(job, &st);
+    f.render_ms = st.seconds * 1000;
+    f.capped_rays = st.capped_primary;
+    std::snprintf(line, sizeof line, "reference: %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
+                  st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
+                  static_cast<long long>(st.capped_rays));
+  } else {
+    render::GlRenderStats st;
+    try {
+      f.image = render::render_glsl(job, &st);
+    } catch (const render::gl::GlError& e) {
+      std::cerr << "csgc: error: OpenGL (OSMesa) failed: " << e.what() << "\n";
+      return std::nullopt;
+    }
+    f.render_ms = st.render_ms + st.readback_ms;
+    f.compile_ms = st.compile_ms;
+    f.capped_rays = st.capped_rays;
+    std::snprintf(line, sizeof line, "glsl (%s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
+                  st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
+                  static_cast<long long>(st.capped_rays));
+  }
+  f.summary = line;
+  return f;
 }
 
 }  // namespace csg::cli

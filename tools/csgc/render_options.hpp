@@ -2,11 +2,13 @@
 // The options `csgc render` and `csgc bench` share, and their parsing into a
 // RenderJob. Values are checked here so a bad flag is a clear usage error.
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "compiler/driver/driver.hpp"
+#include "runtime/image/image.hpp"
 #include "runtime/render/render_job.hpp"
 
 namespace csg::cli {
@@ -38,5 +40,24 @@ std::optional<double> parse_eps(const std::string& text);
 // Fills a job for the selected scene of a compiled file; prints the error
 // and returns nullopt on a bad value.
 std::optional<render::RenderJob> make_job(driver::Compilation& c, const RenderArgs& a);
+
+// A compiled file and the job for its selected scene, with the backend
+// checked: what render and bench start from. Errors are printed.
+struct PreparedRender {
+  std::unique_ptr<driver::Compilation> compilation;
+  render::RenderJob job;  // points into compilation
+};
+std::optional<PreparedRender> prepare_render(const RenderArgs& a);
+
+// One frame with the chosen backend and its costs. GL failures are printed
+// and give nullopt; a shader that does not compile is an internal error.
+struct Frame {
+  image::Image image;
+  double render_ms = 0;   // rendering and readback
+  double compile_ms = 0;  // shader compile and JIT (glsl only)
+  long long capped_rays = 0;
+  std::string summary;    // one line for --stats
+};
+std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend);
 
 }  // namespace csg::cli
