@@ -1,5 +1,5 @@
-// The OSMesa pipeline with hand-written programs: exact readback, row order,
-// seam-free bands, uniforms, and clean shader errors.
+// The GL pipeline with hand-written programs, through OSMesa and through EGL:
+// exact readback, row order, seam-free bands, uniforms, clean shader errors.
 #include "runtime/render/osmesa/gl_draw.hpp"
 
 #include <gtest/gtest.h>
@@ -22,12 +22,12 @@ ShaderSources program(const char* body) {
   return {kFullScreenVertex, std::string("#version 450 core\n") + testing::kOutputs + body};
 }
 
-class GlDraw : public ::testing::Test {
+class GlDraw : public ::testing::TestWithParam<GlApi> {
  protected:
   void SetUp() override {
     std::string why;
-    ASSERT_TRUE(osmesa_available(&why)) << "OSMesa GL 4.5 core context unavailable: " << why;
-    ctx = std::make_unique<GlContext>();
+    ASSERT_TRUE(gl_available(GetParam(), &why)) << gl_api_name(GetParam()) << " GL 4.5 core unavailable: " << why;
+    ctx = std::make_unique<GlContext>(GetParam());
   }
   FrameOutputs draw(const ShaderSources& src, int w, int h, int band_rows, std::vector<UniformValue> u = {},
                     DrawStats* stats = nullptr) {
@@ -41,14 +41,16 @@ class GlDraw : public ::testing::Test {
   std::unique_ptr<GlContext> ctx;
 };
 
-TEST_F(GlDraw, ContextIsCore45OnOsmesa) {
+TEST_P(GlDraw, ContextIsCore45) {
+  EXPECT_EQ(ctx->api(), GetParam());
   EXPECT_NE(ctx->version().find("4.5"), std::string::npos) << ctx->version();
   EXPECT_FALSE(ctx->renderer().empty());
   EXPECT_GE(ctx->max_image_size(), 4096);
-  EXPECT_NE(gl_info().find("4.5"), std::string::npos) << gl_info();
+  EXPECT_NE(gl_info(GetParam()).find("4.5"), std::string::npos) << gl_info(GetParam());
+  EXPECT_EQ(gl_info(GetParam()).rfind(ctx->route() + ": ", 0), 0u) << gl_info(GetParam());
 }
 
-TEST_F(GlDraw, ReadsEveryOutputExactlyTopRowFirst) {
+TEST_P(GlDraw, ReadsEveryOutputExactlyTopRowFirst) {
   const int w = 37, h = 53;
   const FrameOutputs out = draw(program(testing::kPatternBody), w, h, 128);
   ASSERT_EQ(out.width, w);
@@ -73,7 +75,7 @@ TEST_F(GlDraw, ReadsEveryOutputExactlyTopRowFirst) {
     }
 }
 
-TEST_F(GlDraw, BandsAreSeamFree) {
+TEST_P(GlDraw, BandsAreSeamFree) {
   const int w = 29, h = 61;
   DrawStats one_stats, banded_stats;
   const FrameOutputs one = draw(program(testing::kPatternBody), w, h, 0, {}, &one_stats);
@@ -92,7 +94,7 @@ TEST_F(GlDraw, BandsAreSeamFree) {
   EXPECT_TRUE(same_bits(one.steps, banded.steps));
 }
 
-TEST_F(GlDraw, ProgressReportsEveryBandTopDown) {
+TEST_P(GlDraw, ProgressReportsEveryBandTopDown) {
   std::vector<int> seen;
   DrawOptions o;
   o.width = 8;
@@ -106,7 +108,7 @@ TEST_F(GlDraw, ProgressReportsEveryBandTopDown) {
   EXPECT_EQ(seen, (std::vector<int>{6, 12, 18, 20}));
 }
 
-TEST_F(GlDraw, SetsUniformsAndSkipsInactiveOnes) {
+TEST_P(GlDraw, SetsUniformsAndSkipsInactiveOnes) {
   const char* body = R"(
 uniform vec2 u_resolution;
 uniform vec3 u_eye;
@@ -141,7 +143,7 @@ void main() {
   EXPECT_EQ(stats.skipped_uniforms, (std::vector<std::string>{"u_unused", "u_not_declared"}));
 }
 
-TEST_F(GlDraw, UniformTypeMismatchIsAnError) {
+TEST_P(GlDraw, UniformTypeMismatchIsAnError) {
   const char* body = R"(
 uniform vec2 u_resolution;
 uniform int u_max_steps;
@@ -155,7 +157,7 @@ void main() { o_color = vec4(float(u_max_steps)); o_normal_depth = vec4(0.0); o_
   }
 }
 
-TEST_F(GlDraw, SphereMatchesTheAnalyticHitMaskAndDepth) {
+TEST_P(GlDraw, SphereMatchesTheAnalyticHitMaskAndDepth) {
   Camera cam;
   cam.eye = {0.4, 1.1, 3.2};
   cam.fov_deg = 45;
@@ -193,7 +195,7 @@ TEST_F(GlDraw, SphereMatchesTheAnalyticHitMaskAndDepth) {
   EXPECT_GT(stats.first_draw_ms, 0);
 }
 
-TEST_F(GlDraw, CompileErrorQuotesTheLogAndLine) {
+TEST_P(GlDraw, CompileErrorQuotesTheLogAndLine) {
   const std::string fragment = std::string("#version 450 core\n") + testing::kOutputs +
                                "void main() {\n  o_color = vec4(undefined_thing);\n}\n";
   try {
@@ -210,7 +212,7 @@ TEST_F(GlDraw, CompileErrorQuotesTheLogAndLine) {
   EXPECT_EQ(out.color[4 * 5 + 2], 5.0f);
 }
 
-TEST_F(GlDraw, LinkErrorIsAShaderError) {
+TEST_P(GlDraw, LinkErrorIsAShaderError) {
   const std::string fragment = std::string("#version 450 core\n") + testing::kOutputs + "void helper() {}\n";
   try {
     draw({kFullScreenVertex, fragment}, 4, 4, 128);
@@ -220,10 +222,13 @@ TEST_F(GlDraw, LinkErrorIsAShaderError) {
   }
 }
 
-TEST_F(GlDraw, RejectsBadSizes) {
+TEST_P(GlDraw, RejectsBadSizes) {
   EXPECT_THROW(draw(program(testing::kPatternBody), 0, 4, 128), GlError);
   EXPECT_THROW(draw(program(testing::kPatternBody), 4, 1 << 20, 128), GlError);
 }
+
+INSTANTIATE_TEST_SUITE_P(Api, GlDraw, ::testing::Values(GlApi::OSMesa, GlApi::Egl),
+                         [](const ::testing::TestParamInfo<GlApi>& p) { return std::string(gl_api_name(p.param)); });
 
 TEST(QuoteLogLines, PicksTheLinesMesaAndNvidiaLogsName) {
   const std::string src = "a\nb\nc\nd\n";

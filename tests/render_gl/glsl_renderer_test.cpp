@@ -1,11 +1,14 @@
 // render_glsl end to end: a sphere scene through the compiler, the GLSL
-// backend and OSMesa, against the analytic hit mask and depth.
+// backend and OSMesa or EGL, against the analytic hit mask and depth.
 #include "runtime/render/osmesa/glsl_renderer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "compiler/driver/driver.hpp"
 
@@ -116,6 +119,49 @@ TEST_F(GlslRenderer, EveryEffectBuildsAndKeepsTheHitMask) {
         EXPECT_EQ(img.hit(i, j), disc > 0) << i << "," << j;
       }
     }
+}
+
+// Both llvmpipe here: the same Mesa compiler and rasterizer behind either
+// API, so every output must agree bit for bit.
+TEST_F(GlslRenderer, OsmesaAndEglGiveBitIdenticalImages) {
+  std::string why;
+  ASSERT_TRUE(egl_available(&why)) << why;
+  job.width = 48;
+  job.height = 40;
+  job.effects.shadows = true;
+  job.effects.reflections = 1;
+  job.effects.transparency = 0.3;
+  GlRenderOptions o;
+  GlRenderStats sa, sb;
+  o.api = gl::GlApi::OSMesa;
+  const image::Image a = render_glsl(job, &sa, o);
+  o.api = gl::GlApi::Egl;
+  o.band_rows = 7;  // bands are seam-free, so this must not matter either
+  const image::Image b = render_glsl(job, &sb, o);
+  EXPECT_EQ(sa.gl_api, "osmesa");
+  EXPECT_EQ(sa.gl_route, "OSMesa");
+  EXPECT_EQ(sb.gl_api, "egl");
+  EXPECT_EQ(sb.gl_route.rfind("EGL ", 0), 0u) << sb.gl_route;
+  if (sb.gl_renderer != sa.gl_renderer) GTEST_SKIP() << "EGL renders on " << sb.gl_renderer << ", not llvmpipe";
+  const auto bits = [](const std::vector<float>& v) {
+    std::vector<std::uint32_t> out;
+    for (float x : v) out.push_back(std::bit_cast<std::uint32_t>(x));
+    return out;
+  };
+  EXPECT_EQ(bits(a.rgba), bits(b.rgba));
+  EXPECT_EQ(bits(a.depth), bits(b.depth));
+  EXPECT_EQ(bits(a.normal), bits(b.normal));
+  EXPECT_EQ(a.material, b.material);
+  EXPECT_EQ(sa.total_steps, sb.total_steps);
+  EXPECT_EQ(sa.capped_rays, sb.capped_rays);
+  EXPECT_GT(expect_sphere(b, 1.0), 200);
+}
+
+TEST_F(GlslRenderer, StatsNameTheApi) {
+  GlRenderStats st;
+  render_glsl(job, &st);
+  EXPECT_TRUE(st.gl_api == "osmesa" || st.gl_api == "egl") << st.gl_api;
+  EXPECT_FALSE(st.gl_route.empty());
 }
 
 TEST_F(GlslRenderer, RejectsAWrongParamCount) {

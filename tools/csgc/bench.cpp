@@ -102,7 +102,7 @@ int run_bench(const BenchArgs& a) {
   render::RenderJob fine = *job;
   fine.eps = std::ldexp(1.0, finest - 2);
   std::cerr << "reference: " << a.render.backend << " at eps 2^" << finest - 2 << "\n";
-  auto ref = render_frame(fine, a.render.backend);
+  auto ref = render_frame(fine, a.render.backend, a.render.gl);
   if (!ref) return kUserError;
 
   std::ofstream out(csv);
@@ -118,7 +118,7 @@ int run_bench(const BenchArgs& a) {
     Frame last;
     double compile_ms = 0;
     for (int r = 0; r < a.runs; ++r) {
-      auto frame = render_frame(*job, a.render.backend);
+      auto frame = render_frame(*job, a.render.backend, a.render.gl);
       if (!frame) return kUserError;
       last = std::move(*frame);
       times.push_back(last.render_ms);

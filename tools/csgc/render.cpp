@@ -38,7 +38,7 @@ int run_render(const RenderCommandArgs& a) {
   }
   auto prepared = prepare_render(a.render);
   if (!prepared) return kUserError;
-  auto frame = render_frame(prepared->job, a.render.backend);
+  auto frame = render_frame(prepared->job, a.render.backend, a.render.gl);
   if (!frame) return kUserError;
   image::Image& img = frame->image;
   if (a.render.gradient_shading) shade_by_gradient(img);

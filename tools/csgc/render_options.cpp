@@ -28,8 +28,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--transparency", a.transparency, "Alpha of surfaces whose material sets none (0 = opaque)")
       ->check(CLI::Range(0.0, 1.0));
   cmd.add_flag("--gradient-shading", a.gradient_shading, "Color by the surface normal (the paper's gradient shading)");
-  cmd.add_option("--backend", a.backend, "glsl (OSMesa, headless) or reference (CPU, double precision)")
+  cmd.add_option("--backend", a.backend, "glsl (OpenGL, headless: see --gl) or reference (CPU, double precision)")
       ->check(CLI::IsMember({"glsl", "reference"}))->capture_default_str();
+  cmd.add_option("--gl", a.gl, "GL context for glsl: auto (an EGL GPU device, else OSMesa), osmesa or egl")
+      ->check(CLI::IsMember({"auto", "osmesa", "egl"}))->capture_default_str();
 }
 
 bool parse_size(const std::string& text, int& w, int& h) {
@@ -105,8 +107,9 @@ std::optional<render::RenderJob> make_job(driver::Compilation& c, const RenderAr
 std::optional<PreparedRender> prepare_render(const RenderArgs& a) {
   if (a.backend == "glsl") {
     std::string why;
-    if (!render::osmesa_available(&why)) {
-      std::cerr << "csgc: error: the glsl backend needs OSMesa: " << why << " (try --backend reference)\n";
+    const auto api = render::gl::parse_gl_api(a.gl).value_or(render::gl::GlApi::Auto);
+    if (!render::gl_available(api, &why)) {
+      std::cerr << "csgc: error: the glsl backend needs a GL 4.5 context: " << why << " (try --backend reference)\n";
       return std::nullopt;
     }
   }
@@ -122,7 +125,8 @@ std::optional<PreparedRender> prepare_render(const RenderArgs& a) {
   return p;
 }
 
-std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend) {
+std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend,
+                                  const std::string& gl) {
   Frame f;
   char line[256];
   if (backend == "reference") {
@@ -135,17 +139,20 @@ std::optional<Frame> render_frame(const render::RenderJob& job, const std::strin
                   static_cast<long long>(st.capped_rays));
   } else {
     render::GlRenderStats st;
+    render::GlRenderOptions options;
+    options.api = render::gl::parse_gl_api(gl).value_or(render::gl::GlApi::Auto);
     try {
-      f.image = render::render_glsl(job, &st);
+      f.image = render::render_glsl(job, &st, options);
     } catch (const render::gl::GlError& e) {
-      std::cerr << "csgc: error: OpenGL (OSMesa) failed: " << e.what() << "\n";
+      std::cerr << "csgc: error: OpenGL (--gl " << gl << ") failed: " << e.what() << "\n";
       return std::nullopt;
     }
     f.render_ms = st.render_ms + st.readback_ms;
     f.compile_ms = st.compile_ms;
     f.capped_rays = st.capped_rays;
-    std::snprintf(line, sizeof line, "glsl (%s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
-                  st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
+    std::snprintf(line, sizeof line,
+                  "glsl (%s, %s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
+                  st.gl_route.c_str(), st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
                   static_cast<long long>(st.capped_rays));
   }
   f.summary = line;

@@ -28,6 +28,7 @@ struct RenderArgs {
   double transparency = 0;
   bool gradient_shading = false;
   std::string backend = "glsl";
+  std::string gl = "auto";  // the GL context of --backend glsl: auto, osmesa or egl
 };
 
 void add_render_options(CLI::App& cmd, RenderArgs& a);
@@ -58,6 +59,7 @@ struct Frame {
   long long capped_rays = 0;
   std::string summary;    // one line for --stats
 };
-std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend);
+std::optional<Frame> render_frame(const render::RenderJob& job, const std::string& backend,
+                                  const std::string& gl = "auto");
 
 }  // namespace csg::cli

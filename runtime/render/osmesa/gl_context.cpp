@@ -1,48 +1,87 @@
 #include "runtime/render/osmesa/gl_context.hpp"
 
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "runtime/render/osmesa/gl_binding.hpp"
 
 namespace csg::render::gl {
 namespace {
-
-constexpr int kPbufferSize = 4;
-
-GlProc osmesa_proc(const char* name) { return OSMesaGetProcAddress(name); }
 
 std::string gl_string(const GlFunctions& gl, GLenum what) {
   const GLubyte* s = gl.GetString(what);
   return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("(null)");
 }
 
+// Mesa's and Google's CPU rasterizers: Auto wants a GPU from EGL, and
+// OSMesa is the software route it falls back to.
+bool software_renderer(const std::string& r) {
+  for (const char* s : {"llvmpipe", "softpipe", "swrast", "SwiftShader", "Software Rasterizer"})
+    if (r.find(s) != std::string::npos) return true;
+  return false;
+}
+
+struct Route {
+  std::function<std::unique_ptr<GlBinding>()> make;
+  bool gpu_only;  // reject a context that renders in software
+};
+
+std::vector<Route> routes(GlApi api) {
+  const Route osmesa{make_osmesa_binding, false};
+  const Route gpu_device{[] { return make_egl_device_binding(true); }, true};
+  switch (api) {
+    case GlApi::OSMesa: return {osmesa};
+    case GlApi::Egl:
+      return {gpu_device, {make_egl_surfaceless_binding, false},
+              {[] { return make_egl_device_binding(false); }, false}};
+    case GlApi::Auto: return {gpu_device, osmesa};
+  }
+  return {};
+}
+
 }  // namespace
 
-GlContext::GlContext() {
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                         OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-  ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (ctx_ == nullptr) throw GlError("OSMesa could not create a GL 4.5 core context");
-  pbuffer_.assign(kPbufferSize * kPbufferSize * 4, 0);
-  if (!OSMesaMakeCurrent(ctx_, pbuffer_.data(), GL_UNSIGNED_BYTE, kPbufferSize, kPbufferSize)) {
-    OSMesaDestroyContext(ctx_);
-    throw GlError("OSMesaMakeCurrent failed");
+const char* gl_api_name(GlApi api) {
+  switch (api) {
+    case GlApi::Auto: return "auto";
+    case GlApi::OSMesa: return "osmesa";
+    case GlApi::Egl: return "egl";
   }
-  std::string error;
-  if (!load_gl_functions(gl_, osmesa_proc, &error)) {
-    OSMesaDestroyContext(ctx_);
-    throw GlError("OSMesa context: " + error);
-  }
+  return "?";
 }
 
-GlContext::~GlContext() { OSMesaDestroyContext(ctx_); }
-
-void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(ctx_, pbuffer_.data(), GL_UNSIGNED_BYTE, kPbufferSize, kPbufferSize))
-    throw GlError("OSMesaMakeCurrent failed");
+std::optional<GlApi> parse_gl_api(const std::string& name) {
+  for (GlApi a : {GlApi::Auto, GlApi::OSMesa, GlApi::Egl})
+    if (name == gl_api_name(a)) return a;
+  return std::nullopt;
 }
+
+GlContext::GlContext(GlApi api) {
+  std::string tried;
+  for (const Route& r : routes(api)) {
+    try {
+      std::unique_ptr<GlBinding> b = r.make();
+      std::string error;
+      if (!load_gl_functions(gl_, b->loader(), &error)) throw GlError(b->route() + ": " + error);
+      if (r.gpu_only && software_renderer(renderer()))
+        throw GlError(b->route() + " renders in software (" + renderer() + ")");
+      binding_ = std::move(b);
+      return;
+    } catch (const GlError& e) {
+      gl_ = GlFunctions{};
+      tried += std::string(tried.empty() ? "" : "; ") + e.what();
+    }
+  }
+  throw GlError(std::string("no GL 4.5 core context (--gl ") + gl_api_name(api) + "): " + tried);
+}
+
+GlContext::~GlContext() = default;
+
+void GlContext::make_current() { binding_->make_current(); }
+GlApi GlContext::api() const { return binding_->api(); }
+std::string GlContext::route() const { return binding_->route(); }
 
 std::string GlContext::renderer() const { return gl_string(gl_, GL_RENDERER); }
 std::string GlContext::version() const { return gl_string(gl_, GL_VERSION); }
@@ -73,9 +112,9 @@ void GlContext::check(const char* what) const {
 
 namespace csg::render {
 
-bool osmesa_available(std::string* why) {
+bool gl_available(gl::GlApi api, std::string* why) {
   try {
-    gl::GlContext ctx;
+    gl::GlContext ctx(api);
     return true;
   } catch (const gl::GlError& e) {
     if (why) *why = e.what();
@@ -83,10 +122,13 @@ bool osmesa_available(std::string* why) {
   }
 }
 
-std::string gl_info() {
+bool osmesa_available(std::string* why) { return gl_available(gl::GlApi::OSMesa, why); }
+bool egl_available(std::string* why) { return gl_available(gl::GlApi::Egl, why); }
+
+std::string gl_info(gl::GlApi api) {
   try {
-    gl::GlContext ctx;
-    return ctx.renderer() + " / " + ctx.version() + " / GLSL " + ctx.glsl_version();
+    gl::GlContext ctx(api);
+    return ctx.route() + ": " + ctx.renderer() + " / " + ctx.version() + " / GLSL " + ctx.glsl_version();
   } catch (const gl::GlError& e) {
     return std::string("no GL: ") + e.what();
   }

@@ -1,13 +1,12 @@
 #pragma once
-// A headless GL 4.5 core context through OSMesa (llvmpipe here), with every
-// GL entry point loaded through OSMesaGetProcAddress.
+// A headless GL 4.5 core context through OSMesa or EGL (chosen at run time),
+// with every GL entry point loaded through that API's GetProcAddress.
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "runtime/render/osmesa/gl_loader.hpp"
-
-struct osmesa_context;  // OSMesaContext; keeps <GL/osmesa.h> out of headers
 
 namespace csg::render::gl {
 
@@ -18,15 +17,27 @@ class GlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Which API makes the context. Auto: an EGL device that is a real GPU, else
+// OSMesa. Egl: an EGL GPU device, else EGL surfaceless (Mesa), else Mesa's
+// software EGL device. OSMesa: OSMesa only.
+enum class GlApi { Auto, OSMesa, Egl };
+
+const char* gl_api_name(GlApi api);  // "auto", "osmesa", "egl"
+std::optional<GlApi> parse_gl_api(const std::string& name);
+
+class GlBinding;  // gl_binding.hpp
+
 // Current on the creating thread from construction on; one per thread.
 class GlContext {
  public:
-  GlContext();  // throws GlError
+  explicit GlContext(GlApi api = GlApi::Auto);  // throws GlError naming every route tried
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
   void make_current();
+  GlApi api() const;        // the API taken: OSMesa or Egl, never Auto
+  std::string route() const;  // "OSMesa", "EGL surfaceless (Mesa Project)", "EGL device /dev/dri/... (NVIDIA)"
   const GlFunctions& gl() const { return gl_; }
   std::string renderer() const;      // GL_RENDERER
   std::string version() const;       // GL_VERSION
@@ -37,8 +48,7 @@ class GlContext {
   void check(const char* what) const;
 
  private:
-  osmesa_context* ctx_ = nullptr;
-  std::vector<unsigned char> pbuffer_;  // OSMesaMakeCurrent needs a buffer
+  std::unique_ptr<GlBinding> binding_;
   GlFunctions gl_;
 };
 
@@ -46,12 +56,14 @@ class GlContext {
 
 namespace csg::render {
 
-// Whether a GL 4.5 core OSMesa context can be created and loaded; else false
-// with the reason in `why`.
-bool osmesa_available(std::string* why);
+// Whether a GL 4.5 core context can be created and loaded through `api`;
+// else false with the reason in `why`.
+bool gl_available(gl::GlApi api, std::string* why);
+bool osmesa_available(std::string* why);  // gl_available(OSMesa)
+bool egl_available(std::string* why);     // gl_available(Egl)
 
-// "renderer / version / GLSL version" of a fresh context, or the reason none
-// could be made.
-std::string gl_info();
+// "route: renderer / version / GLSL version" of a fresh context, or the
+// reason none could be made.
+std::string gl_info(gl::GlApi api = gl::GlApi::Auto);
 
 }  // namespace csg::render

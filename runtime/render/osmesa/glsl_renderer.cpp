@@ -101,10 +101,12 @@ image::Image render_glsl(const RenderJob& job, GlRenderStats* stats, const GlRen
   for (const glsl::UniformInfo& u : program.uniforms) uniforms.push_back(uniform_value(u, job, frame));
 
   const auto t0 = std::chrono::steady_clock::now();
-  gl::GlContext ctx;
+  gl::GlContext ctx(options.api);
   st.context_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   st.gl_renderer = ctx.renderer();
   st.gl_version = ctx.version();
+  st.gl_api = gl::gl_api_name(ctx.api());
+  st.gl_route = ctx.route();
 
   gl::DrawOptions draw;
   draw.width = job.width;

@@ -1,6 +1,7 @@
 #pragma once
 // `--backend glsl`: a RenderJob through the GLSL backend's program, run
-// headless by OSMesa (llvmpipe), read back into an image::Image.
+// headless by OSMesa or EGL (GlRenderOptions::api), read back into an
+// image::Image.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -12,7 +13,7 @@
 namespace csg::render {
 
 struct GlRenderStats {
-  double context_ms = 0;     // OSMesa context creation
+  double context_ms = 0;     // GL context creation (every route tried)
   double compile_ms = 0;     // compile + link + the first one-pixel draw (llvmpipe JIT)
   double first_draw_ms = 0;  // the JIT part of compile_ms
   double render_ms = 0;      // every band of the full frame
@@ -20,10 +21,13 @@ struct GlRenderStats {
   std::int64_t capped_rays = 0;  // primary rays that hit the max_steps cap
   double total_steps = 0;        // interval evaluations of the primary rays
   std::string gl_renderer, gl_version;
+  std::string gl_api;    // the API taken: "osmesa" or "egl"
+  std::string gl_route;  // GlContext::route(): "OSMesa", "EGL surfaceless (Mesa Project)", ...
 };
 
 struct GlRenderOptions {
   int band_rows = 128;
+  gl::GlApi api = gl::GlApi::Auto;
   std::function<void(int rows_done, int rows_total)> progress;
 };
 

@@ -27,7 +27,9 @@ vec3 hit_normal(vec3 p, vec3 d) {
 //@ fn material_at
 int material_at(vec3 p) {
   float m = material_point(p);
-  return m == m ? int(clamp(round(m), 0.0, float(NUM_MATERIALS - 1))) : 0;
+  // A NaN or out-of-range id falls back to the default material, as on the CPU.
+  float r = round(m);
+  return (m == m && r >= 0.0 && r <= float(NUM_MATERIALS - 1)) ? int(r) : 0;
 }
 
 //@ fn vis_none

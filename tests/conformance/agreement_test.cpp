@@ -1,0 +1,104 @@
+// Case 2: glsl and reference agree on every paper scene (scene main) at the
+// same job: 128x128 (the renders case 1 makes), the default eps 2^-16.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "tests/conformance/probe.hpp"
+#include "tests/conformance/scenes.hpp"
+
+namespace csg::conformance {
+namespace {
+
+constexpr int kSize = 128;
+// Band around a hit in which a differing bisection answer is legitimate: the
+// answer of a bisection 16x coarser than eps (a leaf of 16 eps holding 0).
+constexpr double kBand = 16;
+// A ray that passes this deep inside the solid (scene units, first order)
+// crosses the surface in float and in double alike: missing it is a hole.
+constexpr double kSolidDepth = 1e-4;
+
+class Agreement : public ::testing::TestWithParam<ExampleScene> {};
+
+TEST_P(Agreement, GlslMatchesTheReference) {
+  const ExampleScene& ex = GetParam();
+  require_available(glsl_backend());
+  Scene s = compile_example(ex.file, ex.scene);
+  ASSERT_NE(s.fn, nullptr);
+  render::RenderJob job = job_for(s, kSize);
+  job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
+  const image::Image& g = cached_render(glsl_backend(), "example|" + ex.id(), job).img;
+  const image::Image& r = cached_render(reference_backend(), "example|" + ex.id(), job).img;
+  ASSERT_EQ(g.width, kSize);
+  ASSERT_EQ(r.width, kSize);
+  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, reference_backend());
+  const render::CameraFrame frame = render::camera_frame(job.camera);
+  const double eps = job.eps, w = kBand * eps;
+  int mismatch = 0, illegit = 0, both = 0, same_material = 0, beyond_k = 0, depth_fail = 0;
+  double depth_max = 0;
+  for (int j = 0; j < kSize; ++j)
+    for (int i = 0; i < kSize; ++i) {
+      const std::size_t p = g.index(i, j);
+      const bool hg = g.hit(i, j), hr = r.hit(i, j);
+      const render::Ray ray = render::primary_ray(frame, kSize, kSize, i, j);
+      const double tg = g.depth[p], tr = r.depth[p];
+      if (hg != hr) {
+        ++mismatch;
+        const double th = hg ? tg : tr;
+        // The hitter's answer must lie in the (widened) eps band of the surface...
+        bool legit = (hg ? by_glsl : by_ref).may_hold_zero(ray, th - w, th + w);
+        // ...and glsl may not miss a ray that truly enters the solid.
+        if (hr && by_ref.solid_inside(ray, th - w, th + 0.05, kSolidDepth)) legit = false;
+        if (!legit && illegit++ < 5)
+          ADD_FAILURE() << ex.id() << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference")
+                        << " hits, at t = " << th << ", outside the eps band (or glsl misses solid)";
+        continue;
+      }
+      if (!hg) continue;
+      ++both;
+      same_material += g.material[p] == r.material[p];
+      const double d = std::fabs(tg - tr);
+      depth_max = std::max(depth_max, d);
+      // Each answer is the midpoint of the first leaf (<= eps) holding 0: at
+      // most eps/2 after the root, and before it by the enclosure's excess
+      // over a leaf; K = 4 covers both at non-grazing incidence. glsl's trig
+      // widening and float rounding move its answer earlier by up to
+      // (value margin) / |f'|. Floats add
+      // their rounding of t (2^-20 t covers 8 ulps).
+      const double fl = 0x1p-20 * std::max(1.0, tr);
+      const double slope = std::fabs(by_ref.slope(ray, tr, eps));
+      const double wf = by_ref.width(ray, tr - eps / 2, tr + eps / 2);
+      const double k_tol = 4 * eps + fl + (wf + by_glsl.value_margin() + by_glsl.rounding_margin(ray, tr)) / slope;
+      if (d <= k_tol) continue;
+      // Beyond that (grazing rays, level sets of condition scenes): legitimate
+      // when the earlier answer is in the band and the later one did not step
+      // over solid between them.
+      ++beyond_k;
+      const bool glsl_early = tg < tr;
+      const double early = std::min(tg, tr), late = std::max(tg, tr);
+      const bool in_band = (glsl_early ? by_glsl : by_ref).may_hold_zero(ray, early - w, early + w);
+      const bool skipped_solid = by_ref.solid_inside(ray, early + w, late - k_tol, kSolidDepth);
+      if ((!in_band || skipped_solid) && depth_fail++ < 5)
+        ADD_FAILURE() << ex.id() << " pixel " << i << "," << j << ": depth glsl " << tg << " reference " << tr
+                      << (in_band ? "" : ", the earlier answer is outside the eps band")
+                      << (skipped_solid ? ", the later one stepped over solid" : "");
+    }
+  const double n = kSize * kSize;
+  const double frac = mismatch / n, mat = both ? same_material / double(both) : 1.0;
+  std::printf("AGREE %-48s mismatch %.4f (%d, illegit %d) both %d depth_max %.3g beyond_k %d material %.4f\n",
+              ex.id().c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
+  EXPECT_EQ(illegit, 0);
+  EXPECT_LE(frac, 0.01) << "legitimate silhouette differences stay under 1% of the pixels";
+  EXPECT_EQ(depth_fail, 0);
+  // Pixels whose depth differs beyond 4 eps are grazing ones; they stay few.
+  EXPECT_LE(beyond_k, std::max(8, both / 50)) << "beyond K eps stays rare";
+  EXPECT_GE(mat, 0.98) << "materials differ only along material boundaries";
+}
+
+std::string scene_name(const ::testing::TestParamInfo<ExampleScene>& p) { return p.param.id(); }
+INSTANTIATE_TEST_SUITE_P(Paper, Agreement, ::testing::ValuesIn(paper_main_scenes()), scene_name);
+
+}  // namespace
+}  // namespace csg::conformance

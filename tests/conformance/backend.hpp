@@ -1,0 +1,44 @@
+#pragma once
+// The render backends behind one interface, so every conformance case is
+// written once and instantiated for each (fidget style).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runtime/image/image.hpp"
+#include "runtime/render/render_job.hpp"
+
+namespace csg::conformance {
+
+struct Rendered {
+  image::Image img;
+  std::int64_t capped = 0;  // primary rays answered by the max_steps cap, as the backend reports
+};
+
+struct Backend {
+  const char* name;
+  // Precision traits. unit_roundoff: of the arithmetic the bisection runs in.
+  bool single_precision;
+  double unit_roundoff;
+  // Absolute error allowed on one sin/cos (docs/glsl-backend.md: 2^-11 on the GPU).
+  double trig_abs;
+  Rendered (*render)(const render::RenderJob& job);
+};
+
+const Backend& reference_backend();
+const Backend& glsl_backend();
+const std::vector<const Backend*>& all_backends();
+
+// Fails the test (never skips) when the backend cannot run here.
+void require_available(const Backend& b);
+
+// Renders once per (backend, key) in this process; key must identify the job.
+const Rendered& cached_render(const Backend& b, const std::string& key, const render::RenderJob& job);
+
+struct BackendName {
+  std::string operator()(const ::testing::TestParamInfo<const Backend*>& info) const { return info.param->name; }
+};
+
+}  // namespace csg::conformance

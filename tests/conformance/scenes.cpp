@@ -1,0 +1,154 @@
+#include "tests/conformance/scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace csg::conformance {
+namespace {
+
+std::string source_path(const std::string& relative) { return std::string(CSG_SOURCE_DIR) + "/" + relative; }
+
+Scene finish(std::unique_ptr<driver::Compilation> c, const std::string& what, const std::string& scene) {
+  Scene s;
+  s.comp = std::move(c);
+  if (s.comp->ok()) s.fn = driver::select_scene(*s.comp, scene);
+  if (!s.comp->ok() || !s.fn) {
+    std::ostringstream os;
+    s.comp->diags.print(os);
+    ADD_FAILURE() << what << " does not compile:\n" << os.str();
+    s.fn = nullptr;
+  }
+  return s;
+}
+
+render::Effects parse_flags(const std::string& line) {
+  render::Effects fx;
+  std::istringstream in(line);
+  std::string w;
+  while (in >> w) {
+    if (w == "--shadows") fx.shadows = true;
+    else if (w == "--reflections") in >> fx.reflections;
+    else if (w == "--transparency") in >> fx.transparency;
+  }
+  return fx;
+}
+
+}  // namespace
+
+Scene compile_text(const std::string& text, const std::string& scene) {
+  return finish(driver::compile_text("conformance.csg", text, {}), text, scene);
+}
+
+Scene compile_example(const std::string& relative, const std::string& scene) {
+  return finish(driver::compile_file(source_path(relative), {}), relative, scene);
+}
+
+std::string ExampleScene::id() const {
+  std::string s = file.substr(0, file.size() - 4) + "_" + scene;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::vector<ExampleScene> example_scenes() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(source_path("examples")))
+    if (e.is_regular_file() && e.path().extension() == ".csg")
+      files.push_back(fs::relative(e.path(), source_path("")).string());
+  std::sort(files.begin(), files.end());
+  // Scene names by their declarations, so listing the tests compiles nothing.
+  const std::regex decl(R"(^scene\s+([A-Za-z_][A-Za-z0-9_]*))");
+  std::vector<ExampleScene> out;
+  for (const std::string& f : files) {
+    std::ifstream in(source_path(f));
+    std::string line;
+    render::Effects fx;
+    while (std::getline(in, line)) {
+      std::smatch m;
+      if (line.rfind("// render-flags:", 0) == 0) fx = parse_flags(line.substr(16));
+      if (std::regex_search(line, m, decl)) out.push_back({f, m[1], fx});
+    }
+  }
+  return out;
+}
+
+std::vector<ExampleScene> paper_main_scenes() {
+  std::vector<ExampleScene> out;
+  for (const ExampleScene& e : example_scenes())
+    if (e.file.rfind("examples/paper/", 0) == 0 && e.file.find("primitives/") == std::string::npos &&
+        e.scene == "main")
+      out.push_back(e);
+  return out;
+}
+
+render::RenderJob job_for(const Scene& s, int size, double eps) {
+  render::RenderJob job;
+  job.module = &s.module();
+  job.scene = s.fn;
+  job.width = job.height = size;
+  job.camera = render::default_camera(s.fn->bounds_lo, s.fn->bounds_hi, size, size);
+  job.eps = eps;
+  return job;
+}
+
+std::optional<render::Span> box_span(const render::Ray& r, render::Vec3 lo, render::Vec3 hi) {
+  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+  return render::clip_to_box(r, l, h, 0);
+}
+
+namespace {
+double comp(render::Vec3 v, int i) { return i == 0 ? v.x : i == 1 ? v.y : v.z; }
+}  // namespace
+
+double Quadric::f(const render::Ray& r, double t) const {
+  double v = -s;
+  for (int i = 0; i < 3; ++i) {
+    const double u = comp(r.origin, i) + t * comp(r.dir, i) - q[i];
+    v += k[i] * u * u;
+  }
+  return v;
+}
+double Quadric::slope(const render::Ray& r, double t) const {
+  double v = 0;
+  for (int i = 0; i < 3; ++i) v += 2 * k[i] * (comp(r.origin, i) + t * comp(r.dir, i) - q[i]) * comp(r.dir, i);
+  return v;
+}
+double Quadric::spread(const render::Ray& r, double t) const {
+  double v = 0;
+  for (int i = 0; i < 3; ++i)
+    v += std::fabs(2 * k[i] * (comp(r.origin, i) + t * comp(r.dir, i) - q[i]) * comp(r.dir, i));
+  return v;
+}
+double Quadric::curvature(const render::Ray& r) const {
+  double v = 0;
+  for (int i = 0; i < 3; ++i) v += k[i] * comp(r.dir, i) * comp(r.dir, i);
+  return v;
+}
+render::Vec3 Quadric::gradient(render::Vec3 p) const {
+  return {2 * k[0] * (p.x - q[0]), 2 * k[1] * (p.y - q[1]), 2 * k[2] * (p.z - q[2])};
+}
+std::optional<double> Quadric::first_root(const render::Ray& r, double t0, double t1) const {
+  const double a = curvature(r), b = slope(r, 0), c = f(r, 0);
+  const double disc = b * b - 4 * a * c;
+  if (a == 0 || disc < 0) return std::nullopt;
+  const double qq = -0.5 * (b + std::copysign(std::sqrt(disc), b));  // the stable pair
+  double lo = qq / a, hi = c / qq;
+  if (lo > hi) std::swap(lo, hi);
+  const double root = f(r, t0) <= 0 ? hi : lo;
+  if (root < t0 || root > t1) return std::nullopt;
+  return root;
+}
+double Quadric::min_on(const render::Ray& r, double t0, double t1, double& where) const {
+  const double a = curvature(r);
+  where = a > 0 ? std::clamp(-slope(r, 0) / (2 * a), t0, t1) : t0;
+  return f(r, where);
+}
+
+}  // namespace csg::conformance

@@ -1,0 +1,55 @@
+#pragma once
+// Scenes for the conformance cases: .csg text or example files compiled to
+// IR, the jobs that frame them, and exact ray intersections to test against.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/driver.hpp"
+#include "runtime/render/reference/ray_cast.hpp"
+#include "runtime/render/render_job.hpp"
+
+namespace csg::conformance {
+
+struct Scene {
+  std::unique_ptr<driver::Compilation> comp;
+  const ir::Function* fn = nullptr;
+  const ir::Module& module() const { return *comp->module; }
+};
+
+// ADD_FAILUREs (fn stays null) when it does not compile.
+Scene compile_text(const std::string& text, const std::string& scene = "main");
+Scene compile_example(const std::string& relative, const std::string& scene);
+
+// Every scene of every .csg under examples/, with the effects its
+// `// render-flags:` line asks for (--shadows, --reflections N, --transparency A).
+struct ExampleScene {
+  std::string file;  // relative to the source dir
+  std::string scene;
+  render::Effects effects;
+  std::string id() const;  // a gtest-safe name
+};
+std::vector<ExampleScene> example_scenes();
+std::vector<ExampleScene> paper_main_scenes();  // examples/paper/*.csg, scene main
+
+render::RenderJob job_for(const Scene& s, int size, double eps = 0x1p-16);
+
+// The part of the ray inside the box [lo, hi], t >= 0.
+std::optional<render::Span> box_span(const render::Ray& r, render::Vec3 lo, render::Vec3 hi);
+
+// f = sum k_i (p_i - q_i)^2 - s along a ray: f(t) = A t^2 + B t + C.
+struct Quadric {
+  double k[3], q[3], s;
+  double f(const render::Ray& r, double t) const;
+  double slope(const render::Ray& r, double t) const;   // df/dt
+  double spread(const render::Ray& r, double t) const;  // sum |d/dt of each term|
+  double curvature(const render::Ray& r) const;         // A
+  render::Vec3 gradient(render::Vec3 p) const;
+  // The first sign change on [t0, t1] (inside at t0: the exit).
+  std::optional<double> first_root(const render::Ray& r, double t0, double t1) const;
+  // min of f on [t0, t1], and where.
+  double min_on(const render::Ray& r, double t0, double t1, double& where) const;
+};
+
+}  // namespace csg::conformance
