@@ -8,17 +8,7 @@
 #include <sstream>
 
 #include "compiler/frontend/parser.hpp"
-
-// The table csg_embed_files generates from stdlib/*.csg (see cmake/CsgEmbedScript.cmake).
-namespace csg_stdlib {
-struct EmbeddedFile {
-  const char* name;
-  const unsigned char* data;
-  std::size_t size;
-};
-extern const EmbeddedFile kFiles[];
-extern const std::size_t kFileCount;
-}  // namespace csg_stdlib
+#include "csg_stdlib_files_embedded.hpp"  // generated: csg_stdlib::kFiles
 
 namespace csg::fe {
 namespace {
@@ -29,16 +19,14 @@ constexpr std::string_view kStdlibPrefix = "<stdlib>/";
 constexpr std::size_t kMaxImportDepth = 200;
 constexpr std::uintmax_t kMaxFileSize = std::uintmax_t{1} << 30;
 
-const csg_stdlib::EmbeddedFile* find_embedded(std::string_view rel) {
+const csg::EmbeddedFile* find_embedded(std::string_view rel) {
   for (std::size_t i = 0; i < csg_stdlib::kFileCount; ++i) {
     if (rel == csg_stdlib::kFiles[i].name) return &csg_stdlib::kFiles[i];
   }
   return nullptr;
 }
 
-std::string embedded_text(const csg_stdlib::EmbeddedFile& f) {
-  return std::string(reinterpret_cast<const char*>(f.data), f.size);
-}
+std::string embedded_text(const csg::EmbeddedFile& f) { return std::string(f.text()); }
 
 // Reads a whole file; on failure returns nullopt and sets why.
 std::optional<std::string> read_file(const fs::path& path, std::string* why) {

@@ -6,16 +6,7 @@
 #include <sstream>
 
 #include "compiler/support/internal_error.hpp"
-
-namespace csg_glsl_prelude {
-struct EmbeddedFile {
-  const char* name;
-  const unsigned char* data;
-  std::size_t size;
-};
-extern const EmbeddedFile kFiles[];
-extern const std::size_t kFileCount;
-}  // namespace csg_glsl_prelude
+#include "csg_glsl_prelude_files_embedded.hpp"  // generated: csg_glsl_prelude::kFiles
 
 namespace csg::backend::glsl {
 namespace {
@@ -26,7 +17,7 @@ std::vector<PreludeSection> parse_all() {
   std::vector<PreludeSection> out;
   for (std::size_t f = 0; f < csg_glsl_prelude::kFileCount; ++f) {
     const auto& file = csg_glsl_prelude::kFiles[f];
-    std::istringstream in(std::string(reinterpret_cast<const char*>(file.data), file.size));
+    std::istringstream in{std::string(file.text())};
     std::string line;
     PreludeSection* cur = nullptr;  // text before the first header is the file's comment
     while (std::getline(in, line)) {
