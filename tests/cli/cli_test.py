@@ -88,6 +88,9 @@ with tempfile.TemporaryDirectory() as tmp:
     check("expr uses stdlib", ["eval", "--expr", "sphere(r: 2)", "--point", "0", "0", "0"], 0, out="-4\n")
     check("expr error", ["eval", "--expr", "x +", "--point", "0", "0", "0"], 1, err_has="<expr>:1:")
     check("file and expr", ["eval", SPHERE, "--expr", "x", "--point", "0", "0", "0"], 2)
+    check("nan prints as nan", ["eval", "--expr", "sqrt(-1 - x^2)", "--point", "0", "0", "0"], 0, out="nan\n")
+    check("undefined box is empty", ["eval", "--expr", "sqrt(-1 - x^2)", "--box", "0", "1", "0", "1", "0", "1"], 0,
+          out="empty\n")
     check("time", ["eval", "--expr", "x + t", "--point", "1", "0", "0", "--t", "2.5"], 0, out="3.5\n")
 
     # Batch queries.

@@ -1,6 +1,7 @@
 // csgc eval: the reference interpreter from the command line, at points,
 // over boxes (interval arithmetic) and for gradients, one query or a batch.
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -29,14 +30,22 @@ struct EvalArgs {
   std::string precision = "double";
 };
 
+// %.17g, except that every NaN prints as "nan" (printf shows its sign bit).
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 void print_point_result(const Evaluator& ev, const EvalArgs& a, double x, double y, double z) {
   if (a.gradient) {
     Gradient g = ev.gradient(x, y, z);
-    std::printf("%.17g %.17g %.17g\n", g.dx, g.dy, g.dz);
+    std::printf("%s %s %s\n", num(g.dx).c_str(), num(g.dy).c_str(), num(g.dz).c_str());
   } else if (a.material) {
-    std::printf("%.17g %s\n", ev.value(x, y, z), ev.material_name(x, y, z).c_str());
+    std::printf("%s %s\n", num(ev.value(x, y, z)).c_str(), ev.material_name(x, y, z).c_str());
   } else {
-    std::printf("%.17g\n", ev.value(x, y, z));
+    std::printf("%s\n", num(ev.value(x, y, z)).c_str());
   }
 }
 
@@ -45,7 +54,7 @@ void print_box_result(const Evaluator& ev, const std::vector<double>& b) {
   if (r.empty)
     std::printf("empty\n");
   else
-    std::printf("%.17g %.17g\n", r.lo, r.hi);
+    std::printf("%s %s\n", num(r.lo).c_str(), num(r.hi).c_str());
 }
 
 bool valid_box(const std::vector<double>& b, std::string& why) {
