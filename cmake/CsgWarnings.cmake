@@ -15,6 +15,10 @@ add_library(csg_strict_fp INTERFACE)
 target_compile_options(csg_strict_fp INTERFACE -ffp-contract=off -fno-fast-math)
 
 add_library(csg_sanitize INTERFACE)
+if(CSG_BUILD_FUZZ)
+  # Coverage instrumentation for the libFuzzer targets in every library.
+  target_compile_options(csg_sanitize INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+endif()
 if(CSG_SANITIZE)
   target_compile_options(csg_sanitize INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -16,10 +16,13 @@ cmake --preset asan-ubsan >/dev/null
 cmake --build --preset asan-ubsan -j "$jobs"
 ctest --preset asan-ubsan -j "$jobs"
 
-echo "== fuzz: parser, ${CSG_FUZZ_SECONDS:-30} s"
+secs=${CSG_FUZZ_SECONDS:-30}
+echo "== fuzz: the parser, then the whole compiler, ${secs} s each"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "$jobs" --target fuzz_parser
-mkdir -p build/fuzz/corpus
-./build/fuzz/tests/fuzz/fuzz_parser -max_total_time="${CSG_FUZZ_SECONDS:-30}" -timeout=2 \
-  -max_len=4096 build/fuzz/corpus tests/fuzz/corpus
+cmake --build --preset fuzz -j "$jobs" --target fuzz_parser fuzz_compile
+for target in fuzz_parser fuzz_compile; do
+  mkdir -p "build/fuzz/corpus-$target"
+  "./build/fuzz/tests/fuzz/$target" -max_total_time="$secs" -timeout=5 -max_len=4096 \
+    "build/fuzz/corpus-$target" tests/fuzz/corpus examples/paper
+done
 echo "all test suites passed"

@@ -1,19 +1,28 @@
-# fuzz_parser_replay (always): replays files through the fuzz entry point with
-# any compiler. fuzz_parser (CSG_BUILD_FUZZ, clang): the libFuzzer target.
+# *_replay (always): replay files through a fuzz entry point with any
+# compiler. fuzz_parser, fuzz_compile (CSG_BUILD_FUZZ, clang): the libFuzzer
+# targets (the parser alone; the whole compiler down to GLSL).
 add_executable(fuzz_parser_replay fuzz_parser.cpp fuzz_replay_main.cpp)
 target_link_libraries(fuzz_parser_replay PRIVATE csg_frontend csg_defaults)
+add_executable(fuzz_compile_replay fuzz_compile.cpp fuzz_replay_main.cpp)
+target_link_libraries(fuzz_compile_replay PRIVATE csg_driver csg_backend_glsl csg_defaults)
 
 if(CSG_BUILD_TESTS)
   file(GLOB_RECURSE csg_fuzz_inputs CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*
     ${PROJECT_SOURCE_DIR}/tests/malformed/*.csg)
   add_test(NAME fuzz_parser_replay COMMAND fuzz_parser_replay ${csg_fuzz_inputs})
-  set_tests_properties(fuzz_parser_replay PROPERTIES LABELS fuzz)
+  file(GLOB_RECURSE csg_example_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.csg)
+  add_test(NAME fuzz_compile_replay COMMAND fuzz_compile_replay ${csg_fuzz_inputs} ${csg_example_inputs})
+  set_tests_properties(fuzz_parser_replay fuzz_compile_replay PROPERTIES LABELS fuzz)
 endif()
 
 if(CSG_BUILD_FUZZ)
   add_executable(fuzz_parser fuzz_parser.cpp)
   target_link_libraries(fuzz_parser PRIVATE csg_frontend csg_defaults)
-  target_compile_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_executable(fuzz_compile fuzz_compile.cpp)
+  target_link_libraries(fuzz_compile PRIVATE csg_driver csg_backend_glsl csg_defaults)
+  foreach(t fuzz_parser fuzz_compile)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
 endif()
