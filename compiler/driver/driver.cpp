@@ -94,10 +94,10 @@ std::unique_ptr<Compilation> compile_expression(std::string text, const CompileO
 const ir::Function* select_scene(Compilation& c, const std::string& name) {
   const ir::Module& m = *c.module;
   fe::Span where{0, 0, 0};
+  std::string known;
+  for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
   if (!name.empty()) {
     if (const ir::Function* f = m.find_scene(name)) return f;
-    std::string known;
-    for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
     c.diags.error(fe::DiagKind::UnknownScene, where,
                   "no scene named '" + name + "' (scenes: " + (known.empty() ? "none" : known) + ")");
     return nullptr;
@@ -108,8 +108,6 @@ const ir::Function* select_scene(Compilation& c, const std::string& name) {
     c.diags.error(fe::DiagKind::NoScene, where, "the file declares no scene");
     return nullptr;
   }
-  std::string known;
-  for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
   c.diags.error(fe::DiagKind::AmbiguousScene, where,
                 "several scenes and none named 'main': pick one with --scene (" + known + ")");
   return nullptr;

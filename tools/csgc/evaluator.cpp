@@ -91,15 +91,6 @@ template <class T> BoxResult to_box_result(const ia::Interval<T>& r) {
   if (r.is_empty()) return {true, 0, 0};
   return {false, static_cast<double>(r.lo), static_cast<double>(r.hi)};
 }
-// A double bound rounded outward to float, so the float box covers the double one.
-float down(double v) {
-  float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? std::nextafter(f, -INFINITY) : f;
-}
-float up(double v) {
-  float f = static_cast<float>(v);
-  return static_cast<double>(f) < v ? std::nextafter(f, INFINITY) : f;
-}
 }  // namespace
 
 BoxResult Evaluator::box(double x0, double x1, double y0, double y1, double z0, double z1) const {
@@ -107,9 +98,11 @@ BoxResult Evaluator::box(double x0, double x1, double y0, double y1, double z0, 
     using I = ia::Interval<double>;
     return to_box_result(impl_->box_d.eval(I::of(x0, x1), I::of(y0, y1), I::of(z0, z1), impl_->t, impl_->params));
   }
+  // Double bounds rounded outward to float, so the float box covers the double one.
   using I = ia::Interval<float>;
-  return to_box_result(impl_->box_f.eval(I::of(down(x0), up(x1)), I::of(down(y0), up(y1)), I::of(down(z0), up(z1)),
-                                         I::of(down(impl_->t), up(impl_->t)), impl_->params));
+  const auto outward = [](double lo, double hi) { return I::of(ia::float_down(lo), ia::float_up(hi)); };
+  return to_box_result(impl_->box_f.eval(outward(x0, x1), outward(y0, y1), outward(z0, z1),
+                                         outward(impl_->t, impl_->t), impl_->params));
 }
 
 std::string Evaluator::material_name(double x, double y, double z) const {
