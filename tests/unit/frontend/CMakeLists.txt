@@ -1,8 +1,12 @@
-# Front-end unit tests: lexer, parser (via the AST dump), diagnostics, loader.
+# Front-end unit tests: lexer, parser (via the AST dump), diagnostics, loader,
+# the source printer (round trips every example and stdlib module).
 add_executable(frontend_tests
   lexer_test.cpp
   parser_test.cpp
   diag_test.cpp
-  loader_test.cpp)
+  loader_test.cpp
+  source_printer_test.cpp)
 target_link_libraries(frontend_tests PRIVATE csg_frontend csg_defaults GTest::gtest_main)
+target_compile_definitions(frontend_tests PRIVATE
+  CSG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples" CSG_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 gtest_discover_tests(frontend_tests PROPERTIES LABELS frontend)
