@@ -14,10 +14,13 @@ target_compile_options(csg_warnings INTERFACE
 add_library(csg_strict_fp INTERFACE)
 target_compile_options(csg_strict_fp INTERFACE -ffp-contract=off -fno-fast-math)
 
+# UBSan findings are fatal (-fno-sanitize-recover=all) in both the fuzz and
+# the sanitizer builds: a report that lets the run go on would pass a test.
 add_library(csg_sanitize INTERFACE)
+set(CSG_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
 if(CSG_BUILD_FUZZ)
   # Coverage instrumentation for the libFuzzer targets in every library.
-  target_compile_options(csg_sanitize INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(csg_sanitize INTERFACE ${CSG_FUZZ_COMPILE_FLAGS})
 endif()
 if(CSG_SANITIZE)
   target_compile_options(csg_sanitize INTERFACE

@@ -20,9 +20,16 @@ secs=${CSG_FUZZ_SECONDS:-30}
 echo "== fuzz: the parser, then the whole compiler, ${secs} s each"
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$jobs" --target fuzz_parser fuzz_compile
+# Seeds: the kept corpus (tests/fuzz/corpus/TARGET, minimized by
+# scripts/fuzz-corpus.sh), the malformed catalogue and the examples. New
+# finds go to build/fuzz/corpus-TARGET (the first directory), never the repo.
 for target in fuzz_parser fuzz_compile; do
-  mkdir -p "build/fuzz/corpus-$target"
+  finds="build/fuzz/corpus-$target"
+  mkdir -p "$finds"
   "./build/fuzz/tests/fuzz/$target" -max_total_time="$secs" -timeout=5 -max_len=4096 \
-    "build/fuzz/corpus-$target" tests/fuzz/corpus examples/paper
+    -dict=tests/fuzz/csg.dict "$finds" "tests/fuzz/corpus/${target#fuzz_}" tests/malformed examples
 done
+# The fuzzing build skips glslangValidator (a process per run); the dev
+# replay validates every shader of the new finds.
+find build/fuzz/corpus-fuzz_compile -type f -print0 | xargs -0 -r ./build/dev/tests/fuzz/fuzz_compile_replay
 echo "all test suites passed"

@@ -24,6 +24,6 @@ target_link_libraries(csg_frontend
 # Coverage instrumentation for the libFuzzer targets (tests/fuzz); whatever
 # links the instrumented library then needs the same runtimes.
 if(CSG_BUILD_FUZZ)
-  target_compile_options(csg_frontend PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(csg_frontend PRIVATE ${CSG_FUZZ_COMPILE_FLAGS})
   target_link_options(csg_frontend INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
 endif()

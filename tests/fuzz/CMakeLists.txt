@@ -5,6 +5,10 @@ add_executable(fuzz_parser_replay fuzz_parser.cpp fuzz_replay_main.cpp)
 target_link_libraries(fuzz_parser_replay PRIVATE csg_frontend csg_defaults)
 add_executable(fuzz_compile_replay fuzz_compile.cpp fuzz_replay_main.cpp)
 target_link_libraries(fuzz_compile_replay PRIVATE csg_driver csg_backend_glsl csg_defaults)
+# Only the replay validates shaders (fuzz_compile.cpp says why); it fails
+# without glslangValidator rather than skip the check.
+find_program(CSG_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+target_compile_definitions(fuzz_compile_replay PRIVATE CSG_FUZZ_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}")
 
 if(CSG_BUILD_TESTS)
   file(GLOB_RECURSE csg_fuzz_inputs CONFIGURE_DEPENDS
@@ -22,7 +26,7 @@ if(CSG_BUILD_FUZZ)
   add_executable(fuzz_compile fuzz_compile.cpp)
   target_link_libraries(fuzz_compile PRIVATE csg_driver csg_backend_glsl csg_defaults)
   foreach(t fuzz_parser fuzz_compile)
-    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()

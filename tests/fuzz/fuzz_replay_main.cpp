@@ -1,12 +1,16 @@
 // Runs the fuzz entry point over the files named on the command line (the
 // corpus, tests/malformed), so any compiler can replay them without libFuzzer.
-#include <chrono>
+// Each input gets a second of CPU time (not wall time: a loaded machine must
+// not fail it).
 #include <cstdint>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+
+#include "compiler/support/internal_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -22,17 +26,21 @@ int main(int argc, char** argv) {
     std::ostringstream ss;
     ss << in.rdbuf();
     std::string bytes = std::move(ss).str();
-    auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     try {
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-    } catch (const std::exception& e) {
+    } catch (const csg::InternalError& e) {
       std::cerr << argv[i] << ": internal error: " << e.what() << '\n';
       ++failures;
       continue;
+    } catch (const std::exception& e) {
+      std::cerr << argv[i] << ": check failed: " << e.what() << '\n';
+      ++failures;
+      continue;
     }
-    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     if (secs > 1.0) {
-      std::cerr << argv[i] << ": too slow (" << secs << " s)\n";
+      std::cerr << argv[i] << ": too slow (" << secs << " s of CPU time)\n";
       ++failures;
     }
   }
