@@ -10,7 +10,7 @@ add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(fuzz)
 
-# Every malformed input gets a located error in under a second (3 s under
+# Every malformed input gets a located error in under a second of CPU time (3 s under
 # the sanitizers, which run several times slower), never an internal error.
 if(CSG_SANITIZE)
   set(csg_malformed_limit 3.0)

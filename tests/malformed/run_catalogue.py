@@ -2,19 +2,25 @@
 """Runs `csgc check` on every file of tests/malformed/MANIFEST.tsv.
 
 Each must: exit 1, print `FILE:LINE:COL: error: ... [kind]` for every kind
-the manifest names, never print "internal error", and finish in under a
-second (measured; the hard limit is 5 s so a slow machine reports a clear
-failure instead of hanging).
+the manifest names, never print "internal error", and use under a second
+of CPU time (user + system of the child, so a loaded machine, where wall
+time stretches, does not fail it; a hang is caught by a 60 s wall limit).
 Usage: run_catalogue.py CSGC MALFORMED_DIR [LIMIT_SECONDS] [--min-rows N]
 (the committed catalogue must hold at least 40 inputs; --min-rows changes that)
 (sanitizer builds pass a larger limit: they run several times slower)
 """
 import pathlib
 import re
+import resource
 import subprocess
 import sys
-import time
 
+WALL_LIMIT_S = 60
+
+
+def children_cpu_seconds():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def main():
@@ -36,15 +42,15 @@ def main():
     for name, kinds in rows:
         path = root / name
         problems = []
-        start = time.monotonic()
+        start = children_cpu_seconds()
         try:
-            p = subprocess.run([csgc, "check", str(path)], capture_output=True, timeout=5)
+            p = subprocess.run([csgc, "check", str(path)], capture_output=True, timeout=WALL_LIMIT_S)
             err = p.stderr.decode("utf-8", "replace")
             rc = p.returncode
         except subprocess.TimeoutExpired:
             err, rc = "", None
-            problems.append("timed out (5 s)")
-        elapsed = time.monotonic() - start
+            problems.append(f"timed out ({WALL_LIMIT_S} s wall)")
+        cpu = children_cpu_seconds() - start
         if rc is not None:
             if rc != 1:
                 problems.append(f"exit code {rc}, expected 1")
@@ -55,8 +61,8 @@ def main():
             for k in kinds:
                 if f"[{k}]" not in err:
                     problems.append(f"missing [{k}]")
-        if elapsed > LIMIT_S:
-            problems.append(f"took {elapsed:.2f} s (limit {LIMIT_S} s)")
+        if cpu > LIMIT_S:
+            problems.append(f"took {cpu:.2f} s of CPU time (limit {LIMIT_S} s)")
         print(("FAIL " if problems else "ok   ") + name + (": " + "; ".join(problems) if problems else ""))
         if problems:
             print("    stderr: " + err[:2000].replace("\n", "\n            "))

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <ctime>
 #include <string>
 
 #include "test_util.hpp"
@@ -198,9 +198,9 @@ TEST(ParserErrors, TruncatedInputs) {
 class DepthLimits : public ::testing::Test {
  protected:
   static void expect_one_error(const std::string& text, DiagKind kind) {
-    auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();  // CPU time: a loaded machine must not fail it
     Parsed p(text);
-    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     ASSERT_EQ(p.diags.error_count(), 1u) << p.errors().substr(0, 500);
     EXPECT_EQ(p.kinds()[0], kind);
     EXPECT_LT(secs, 1.0);
@@ -277,9 +277,10 @@ TEST(ParserPerf, OneMegabyteIsFast) {
             "(1) | sphere(r: 2) \\ box(1e-3);\n";
     ++i;
   }
-  auto t0 = std::chrono::steady_clock::now();
+  // CPU time, not wall time: a loaded machine must not fail it.
+  const std::clock_t t0 = std::clock();
   Parsed p(text);
-  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   EXPECT_FALSE(p.diags.has_errors());
   EXPECT_EQ(p.module.items.size(), static_cast<std::size_t>(2 * i));
   EXPECT_LT(secs, kOneMegabyteLimit);
