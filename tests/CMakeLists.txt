@@ -32,7 +32,10 @@ add_test(NAME malformed_generated
                  $<TARGET_FILE:csgc> ${csg_generated_dir} ${csg_malformed_limit} --min-rows 3)
 set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_large LABELS malformed)
 
-# The command line as scripts use it: exit codes, formats, batch queries.
+# The command line as scripts use it: exit codes, formats, batch queries,
+# rendered files (read back by csg_image_probe).
+add_executable(csg_image_probe cli/image_probe.cpp)
+target_link_libraries(csg_image_probe PRIVATE csg_image csg_defaults)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
-                          $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+                          $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS cli)

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """The csgc command line as users script it: exit codes (0 ok, 1 user error,
-2 usage error), output formats, batch queries, params and precision.
-Usage: cli_test.py CSGC REPO_ROOT"""
+2 usage error), output formats, batch queries, params and precision, and
+what render writes (size, channels, hits, a known pixel's depth). Exact
+outputs use exactly representable constants only.
+Usage: cli_test.py CSGC REPO_ROOT IMAGE_PROBE"""
+import math
 import os
+import struct
 import subprocess
 import sys
 import tempfile
 
-CSGC, ROOT = sys.argv[1], sys.argv[2]
+CSGC, ROOT, PROBE = sys.argv[1], sys.argv[2], sys.argv[3]
 SPHERE = os.path.join(ROOT, "examples/paper/primitives/sphere.csg")
 failures = []
 count = 0
@@ -22,9 +26,10 @@ def check(name, args, rc=0, out=None, err_has=None, stdin=None, out_has=None):
     global count
     count += 1
     got_rc, got_out, got_err = run(args, stdin)
-    problems = []
-    if got_rc != rc:
-        problems.append(f"exit {got_rc}, want {rc}")
+    report(name, [] if got_rc == rc else [f"exit {got_rc}, want {rc}"], got_out, got_err, out, out_has, err_has)
+
+
+def report(name, problems, got_out, got_err, out=None, out_has=None, err_has=None):
     if out is not None and got_out != out:
         problems.append(f"stdout {got_out!r}, want {out!r}")
     if out_has is not None and out_has not in got_out:
@@ -36,6 +41,40 @@ def check(name, args, rc=0, out=None, err_has=None, stdin=None, out_has=None):
     print(("FAIL " if problems else "ok   ") + name + ("" if not problems else ": " + "; ".join(problems)))
     if problems:
         failures.append(name)
+
+
+def png_header(path):
+    """(width, height, bit depth, color type) from a PNG's IHDR chunk."""
+    with open(path, "rb") as f:
+        head = f.read(29)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        return None
+    return struct.unpack(">IIBB", head[16:26])
+
+
+def check_image(name, path, want):
+    """The probe's report of a rendered file, line by line, against `want`;
+    depths compare within `depth_tol`."""
+    global count
+    count += 1
+    p = subprocess.run([PROBE, path] + [str(v) for ij in want.get("pixels", []) for v in ij[:2]],
+                       capture_output=True, text=True, timeout=20)
+    problems = [] if p.returncode == 0 else [f"probe exit {p.returncode}: {p.stderr.strip()}"]
+    lines = p.stdout.splitlines()
+    expect = [f"size {want['size']}", "channels " + want["channels"], f"hits {want['hits']}"]
+    for k, e in enumerate(expect):
+        got = lines[k] if k < len(lines) else "<nothing>"
+        if got != e:
+            problems.append(f"{got!r}, want {e!r}")
+    for k, (i, j, depth, material) in enumerate(want.get("pixels", [])):
+        got = lines[3 + k].split() if 3 + k < len(lines) else []
+        if len(got) != 7 or got[5] != "material":
+            problems.append(f"pixel {i} {j}: no report")
+            continue
+        d = float(got[4])
+        if not (d == depth or abs(d - depth) <= want["depth_tol"]) or int(got[6]) != material:
+            problems.append(f"pixel {i} {j}: depth {d} material {got[6]}, want {depth} material {material}")
+    report(name, problems, p.stdout, p.stderr)
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -69,7 +108,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check("check error located", ["check", bad], 1, err_has="bad.csg:1:14: error: unknown name 'sphre'")
     check("check missing file", ["check", os.path.join(tmp, "nope.csg")], 1, err_has="[file-not-found]")
     check("compile ir", ["compile", SPHERE, "--emit", "ir"], 0, out_has="scene main")
-    check("compile ast", ["compile", SPHERE, "--emit", "ast"], 0, out_has="scene")
+    small = os.path.join(tmp, "small.csg")
+    with open(small, "w") as f:
+        f.write("scene main = x + 1;\n")
+    check("compile ast", ["compile", small, "--emit", "ast"], 0,
+          out=f'(module "{small}"\n  (scene main @1:1-1:20\n    (binary + @1:14-1:19\n'
+              '      (name x @1:14-1:15)\n      (number 1 @1:18-1:19))))\n')
     out_ir = os.path.join(tmp, "out.csgir")
     check("compile -o", ["compile", SPHERE, "-o", out_ir], 0, out="")
     check("compiled IR evaluates", ["eval", out_ir, "--point", "0.5", "0", "0"], 0, out="-0.75\n")
@@ -79,7 +123,9 @@ with tempfile.TemporaryDirectory() as tmp:
     # eval at points, boxes, gradients.
     check("point", ["eval", SPHERE, "--point", "0.5", "0", "0"], 0, out="-0.75\n")
     check("point %.17g", ["eval", "--expr", "x / 3", "--point", "1", "0", "0"], 0, out="0.33333333333333331\n")
-    check("box", ["eval", SPHERE, "--box", "0", "1", "0", "0", "0", "0"], 0, out_has="-1")
+    # Boxes round outward at every operation: exact inputs still widen by an ulp or so.
+    check("box", ["eval", SPHERE, "--box", "0", "1", "0", "0", "0", "0"], 0,
+          out="-1.0000000000000002 6.6613381477509402e-16\n")
     check("box empty range", ["eval", SPHERE, "--box", "1", "0", "0", "0", "0", "0"], 1, err_has="LO <= HI")
     check("gradient", ["eval", SPHERE, "--point", "1", "2", "3", "--gradient"], 0, out="2 4 6\n")
     check("float precision", ["eval", "--expr", "x / 3", "--point", "1", "0", "0", "--precision", "float"], 0,
@@ -96,15 +142,19 @@ with tempfile.TemporaryDirectory() as tmp:
     # Batch queries.
     check("points file", ["eval", SPHERE, "--points", points], 0, out="-1\n0\n-0.75\n")
     check("points stdin", ["eval", SPHERE, "--points", "-"], 0, out="-1\n0\n", stdin="0 0 0\n1 0 0\n")
-    check("boxes stdin", ["eval", SPHERE, "--boxes", "-"], 0, out_has=" ", stdin="0 1 0 1 0 1\n")
+    check("boxes stdin", ["eval", SPHERE, "--boxes", "-"], 0,
+          out="-1.0000000000000002 2.0000000000000018\n-0.75000000000000022 -0.74999999999999967\n",
+          stdin="0 1 0 1 0 1\n0.5 0.5 0 0 0 0\n")
     check("bad batch line keeps earlier output", ["eval", SPHERE, "--points", badpoints], 1, out="-1\n",
           err_has="badpoints.txt:2:3: error: 'zero' is not a number")
     check("short batch line", ["eval", SPHERE, "--points", "-"], 1, err_has="expected 3 numbers", stdin="1 2\n")
     check("batch gradient", ["eval", SPHERE, "--points", "-", "--gradient"], 0, out="2 0 0\n", stdin="1 0 0\n")
 
     # Params and scenes.
-    check("param", ["eval", os.path.join(ROOT, "examples/tour.csg"), "--point", "0", "0", "0", "--param",
-                    "radius=1.5"], 0)
+    tour = os.path.join(ROOT, "examples/tour.csg")
+    check("param", ["eval", tour, "--point", "0", "0", "0", "--param", "radius=1.5"], 0, out="-2.25\n")
+    check("param in a box", ["eval", tour, "--box", "0", "0", "0", "0", "0", "0", "--param", "radius=1.5"], 0,
+          out="-2.2500000000000009 -2.2499999999999991\n")
     check("unknown param", ["eval", SPHERE, "--point", "0", "0", "0", "--param", "nope=1"], 1,
           err_has="[unknown-param]")
     check("param out of range", ["eval", os.path.join(ROOT, "examples/tour.csg"), "--point", "0", "0", "0",
@@ -115,8 +165,13 @@ with tempfile.TemporaryDirectory() as tmp:
     check("scene by name", ["eval", twoscenes, "--scene", "b", "--point", "1", "2", "3"], 0, out="2\n")
     check("unknown scene", ["eval", twoscenes, "--scene", "c", "--point", "1", "2", "3"], 1,
           err_has="[unknown-scene]")
-    check("material", ["eval", os.path.join(ROOT, "examples/paper/fig5_sesc.csg"), "--point", "0", "0", "0",
-                       "--material"], 0)
+    check("material", ["eval", tour, "--point", "0", "0", "0", "--param", "radius=1.5", "--material"], 0,
+          out="-2.25 gold\n")
+    painted = os.path.join(tmp, "painted.csg")
+    with open(painted, "w") as f:
+        f.write("import materials;\nscene main = paint(x^2 + y^2 + z^2 - 4, gold) | paint(x - 0.5, steel);\n")
+    check("materials follow the union", ["eval", painted, "--points", "-", "--material"], 0,
+          out="-4 gold\n2.5 steel\n", stdin="0 0 0\n3 0 0\n")
 
     # render and bench (tiny images: these check the command line, not the renderers).
     png = os.path.join(tmp, "s.png")
@@ -127,6 +182,32 @@ with tempfile.TemporaryDirectory() as tmp:
     check("render wrote png", ["eval", "--expr", "x", "--point", str(int(os.path.getsize(png) > 0)), "0", "0"], 0,
           out="1\n")
     check("render glsl exr", ["render", SPHERE, "-o", exr, "--size", "16x16", "--stats"], 0, err_has="glsl")
+
+    # The unit sphere seen from z = 5 down the axis, 9x9 at 40 degrees: the
+    # centre pixel looks straight at (0, 0, 1) (depth 4), a corner misses, and
+    # the hits are the rays passing within 1 of the origin (docs/rendering.md's
+    # camera; none closer than 0.1 to the silhouette, so IA slack cannot flip one).
+    camera = ["--size", "9x9", "--camera", "eye=0,0,5,at=0,0,0,up=0,1,0,fov=40"]
+    tan = math.tan(math.radians(20))
+    hits = 0
+    for j in range(9):
+        for i in range(9):
+            px, py = (2 * (i + 0.5) / 9 - 1) * tan, (1 - 2 * (j + 0.5) / 9) * tan
+            hits += 25 * (px * px + py * py) / (1 + px * px + py * py) < 1
+    exr_channels = "A B G N.X N.Y N.Z R Z materialId"
+    miss = 0xFFFFFFFF
+    for backend, tol in [("reference", 2.0 ** -15), ("glsl", 1e-4)]:
+        out_exr = os.path.join(tmp, f"probe_{backend}.exr")
+        out_png = os.path.join(tmp, f"probe_{backend}.png")
+        check(f"render {backend} sphere exr", ["render", SPHERE, "-o", out_exr, "--backend", backend] + camera, 0)
+        check_image(f"{backend} exr: size, channels, hits, depths", out_exr,
+                    {"size": "9x9", "channels": exr_channels, "hits": hits, "depth_tol": tol,
+                     "pixels": [(4, 4, 4.0, 0), (0, 0, math.inf, miss), (8, 8, math.inf, miss)]})
+        check(f"render {backend} sphere png", ["render", SPHERE, "-o", out_png, "--backend", backend] + camera, 0)
+        count += 1
+        header = png_header(out_png)
+        report(f"{backend} png is 9x9 8-bit RGBA", [] if header == (9, 9, 8, 6) else [f"IHDR {header}"], "", "")
+        check_image(f"{backend} png: hits by alpha", out_png, {"size": "9x9", "channels": "R G B A", "hits": hits})
     check("render bad extension", ["render", SPHERE, "-o", os.path.join(tmp, "s.jpg")], 2, err_has=".png or .exr")
     check("render bad size", ["render", SPHERE, "-o", png, "--size", "0x10"], 1, err_has="--size")
     check("render bad eps", ["render", SPHERE, "-o", png, "--eps", "-1"], 1, err_has="--eps")
