@@ -19,6 +19,12 @@ constexpr double kBand = 16;
 // A ray that passes this deep inside the solid (scene units, first order)
 // crosses the surface in float and in double alike: missing it is a hole.
 constexpr double kSolidDepth = 1e-4;
+// Caps a few times above the worst measured over the 22 paper scenes
+// (llvmpipe; README "Measured"): mask mismatches 5 of 16384 pixels (icos),
+// beyond-K depths 3 (sesc), materials 0.9994 (sesc).
+constexpr double kMaxMismatchFraction = 0.001;  // 16 pixels at 128x128
+constexpr int kMaxBeyondK = 8;
+constexpr double kMinSameMaterial = 0.998;
 
 class Agreement : public ::testing::TestWithParam<ExampleScene> {};
 
@@ -90,11 +96,11 @@ TEST_P(Agreement, GlslMatchesTheReference) {
   std::printf("AGREE %-48s mismatch %.4f (%d, illegit %d) both %d depth_max %.3g beyond_k %d material %.4f\n",
               ex.id().c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
   EXPECT_EQ(illegit, 0);
-  EXPECT_LE(frac, 0.01) << "legitimate silhouette differences stay under 1% of the pixels";
+  EXPECT_LE(frac, kMaxMismatchFraction) << "legitimate silhouette differences stay rare";
   EXPECT_EQ(depth_fail, 0);
   // Pixels whose depth differs beyond 4 eps are grazing ones; they stay few.
-  EXPECT_LE(beyond_k, std::max(8, both / 50)) << "beyond K eps stays rare";
-  EXPECT_GE(mat, 0.98) << "materials differ only along material boundaries";
+  EXPECT_LE(beyond_k, kMaxBeyondK) << "beyond K eps stays rare";
+  EXPECT_GE(mat, kMinSameMaterial) << "materials differ only along material boundaries";
 }
 
 std::string scene_name(const ::testing::TestParamInfo<ExampleScene>& p) { return p.param.id(); }
