@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Folds what fuzzing found (build/fuzz/corpus-TARGET, written by scripts/test.sh)
 # into the kept corpus tests/fuzz/corpus/TARGET, minimized with libFuzzer's
-# -merge=1: only inputs that add coverage stay, so the next CI run starts
-# where this one left off without the corpus growing. Run after test.sh (or
+# -merge=1: only inputs that add coverage stay (edges only, -use_counters=0:
+# hit-count buckets would keep several times more files), so the next CI run
+# starts where this one left off without the corpus growing. Run after test.sh (or
 # after fuzzing longer: CSG_FUZZ_SECONDS=600 scripts/test.sh), then commit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,7 @@ for target in fuzz_parser fuzz_compile; do
   for seed in tests/malformed/*.csg $(find examples -name '*.csg'); do
     cp "$seed" "$merged/seed-$(echo "$seed" | tr / _)"
   done
-  "./build/fuzz/tests/fuzz/$target" -merge=1 -timeout=5 -max_len=4096 \
+  "./build/fuzz/tests/fuzz/$target" -merge=1 -use_counters=0 -timeout=5 -max_len=4096 \
     "$merged" "$kept" "build/fuzz/corpus-$target"
   rm -f "$merged"/seed-*
   rm -rf "$kept" && mv "$merged" "$kept"
