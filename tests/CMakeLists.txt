@@ -36,8 +36,8 @@ set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
                           $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS cli)
-# The docs' examples and limits as the tools behave.
-foreach(csg_cli_test docs)
+# --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits.
+foreach(csg_cli_test sandbox_cli option_values docs)
   add_test(NAME ${csg_cli_test} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${csg_cli_test}_test.py
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)

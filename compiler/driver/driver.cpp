@@ -1,7 +1,5 @@
 #include "compiler/driver/driver.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include "compiler/ir/parser.hpp"
 #include "compiler/lower/lower.hpp"
@@ -22,6 +20,13 @@ std::uint32_t offset_of(std::string_view text, std::uint32_t line, std::uint32_t
     if (text[off] == '\n') ++l;
   off += col > 0 ? col - 1 : 0;
   return static_cast<std::uint32_t>(std::min(off, text.size()));
+}
+
+fe::ReadOptions read_options(const CompileOptions& options) {
+  fe::ReadOptions r;
+  r.sandbox_dir = options.sandbox_dir;
+  r.max_bytes = options.max_file_bytes;
+  return r;
 }
 
 void optimize(Compilation& c, const CompileOptions& options) {
@@ -56,18 +61,17 @@ void read_ir(Compilation& c, fe::FileId file, const CompileOptions& options) {
 std::unique_ptr<Compilation> compile_file(const std::string& path, const CompileOptions& options) {
   auto c = std::make_unique<Compilation>();
   if (ends_with(path, ".csgir")) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    fe::ReadError error;
+    auto text = fe::read_source_file(path, read_options(options), &error);
+    if (!text) {
       fe::FileId f = c->sources.add(path, "");
-      c->diags.error(fe::DiagKind::FileNotFound, fe::Span{f, 0, 0}, "cannot open '" + path + "'");
+      c->diags.error(error.kind, fe::Span{f, 0, 0}, "cannot open file '" + path + "': " + error.why);
       return c;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    read_ir(*c, c->sources.add(path, ss.str()), options);
+    read_ir(*c, c->sources.add(path, std::move(*text)), options);
     return c;
   }
-  c->program = fe::load_program(path, c->sources, c->diags);
+  c->program = fe::load_program(path, c->sources, c->diags, read_options(options));
   run_source_stages(*c, options);
   return c;
 }
@@ -79,7 +83,7 @@ std::unique_ptr<Compilation> compile_text(const std::string& name, std::string t
     read_ir(*c, c->sources.add(name, std::move(text)), options);
     return c;
   }
-  c->program = fe::load_program_text(name, std::move(text), c->sources, c->diags);
+  c->program = fe::load_program_text(name, std::move(text), c->sources, c->diags, read_options(options));
   run_source_stages(*c, options);
   return c;
 }

@@ -2,6 +2,7 @@
 // One compilation from a file (or an expression) to optimized IR: the thin
 // layer every tool calls. Stages run in order and stop at the first stage
 // that reported a user error.
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -19,6 +20,12 @@ enum class Stage { Parse, Check, Lower, Optimize };
 struct CompileOptions {
   Stage last_stage = Stage::Optimize;
   std::ostream* dump_after_each_pass = nullptr;  // `--dump-passes`
+  // `--sandbox DIR`: every file read (the main file, imports, .csgir) must
+  // resolve, symlinks followed, inside DIR; the embedded stdlib is always
+  // allowed. Refused files are [outside-sandbox] errors. Empty: no sandbox.
+  std::string sandbox_dir;
+  // Larger source files are refused ([file-too-large]).
+  std::uintmax_t max_file_bytes = fe::kDefaultMaxSourceBytes;
 };
 
 struct Compilation {

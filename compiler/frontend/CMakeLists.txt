@@ -14,6 +14,7 @@ add_library(csg_frontend STATIC
   parser.cpp
   ast.cpp
   ast_dump.cpp
+  source_reader.cpp
   loader.cpp)
 target_include_directories(csg_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_frontend

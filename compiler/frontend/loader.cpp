@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "compiler/frontend/parser.hpp"
 #include "csg_stdlib_files_embedded.hpp"  // generated: csg_stdlib::kFiles
@@ -17,7 +15,6 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kStdlibPrefix = "<stdlib>/";
 constexpr std::size_t kMaxImportDepth = 200;
-constexpr std::uintmax_t kMaxFileSize = std::uintmax_t{1} << 30;
 
 const csg::EmbeddedFile* find_embedded(std::string_view rel) {
   for (std::size_t i = 0; i < csg_stdlib::kFileCount; ++i) {
@@ -28,45 +25,14 @@ const csg::EmbeddedFile* find_embedded(std::string_view rel) {
 
 std::string embedded_text(const csg::EmbeddedFile& f) { return std::string(f.text()); }
 
-// Reads a whole file; on failure returns nullopt and sets why.
-std::optional<std::string> read_file(const fs::path& path, std::string* why) {
-  std::error_code ec;
-  auto st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    *why = "no such file";
-    return std::nullopt;
-  }
-  if (fs::is_directory(st)) {
-    *why = "it is a directory";
-    return std::nullopt;
-  }
-  if (fs::is_regular_file(st) && fs::file_size(path, ec) > kMaxFileSize) {
-    *why = "it is larger than 1 GiB";
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *why = "it cannot be read";
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    *why = "it cannot be read";
-    return std::nullopt;
-  }
-  return std::move(ss).str();
-}
-
-std::string canonical_key(const fs::path& p) {
-  std::error_code ec;
-  fs::path c = fs::weakly_canonical(p, ec);
-  return ec ? p.lexically_normal().string() : c.string();
-}
+// The loader's key for a file: its path with symlinks resolved, so two
+// spellings of one file load it once.
+std::string canonical_key(const fs::path& p) { return resolve_symlinks(p).string(); }
 
 class Loader {
  public:
-  Loader(SourceManager& sources, DiagEngine& diags) : sources_(sources), diags_(diags) {}
+  Loader(SourceManager& sources, DiagEngine& diags, const ReadOptions& options)
+      : sources_(sources), diags_(diags), options_(options) {}
 
   Program finish_main(FileId file, const std::string& key, Module m) {
     add_module(file, key, std::move(m));
@@ -174,17 +140,18 @@ class Loader {
   }
 
   std::optional<std::string> read(const std::string& key, const std::string& display, const ImportItem& imp) {
-    std::string why;
-    auto text = read_file(key, &why);
+    ReadError error;
+    auto text = read_source_file(key, options_, &error);
     if (!text) {
-      diags_.error(DiagKind::FileNotFound, imp.target_span,
-                   fmt::format("cannot open imported file '{}' (looked for '{}'): {}", imp.path, display, why));
+      diags_.error(error.kind, imp.target_span,
+                   fmt::format("cannot open imported file '{}' (looked for '{}'): {}", imp.path, display, error.why));
     }
     return text;
   }
 
   SourceManager& sources_;
   DiagEngine& diags_;
+  const ReadOptions& options_;
   Program program_;
   std::map<std::string, std::size_t> loaded_;
   std::vector<Frame> stack_;
@@ -192,22 +159,23 @@ class Loader {
 
 }  // namespace
 
-std::optional<Program> load_program(const std::string& path, SourceManager& sources, DiagEngine& diags) {
-  std::string why;
-  auto text = read_file(path, &why);
+std::optional<Program> load_program(const std::string& path, SourceManager& sources, DiagEngine& diags,
+                                    const ReadOptions& options) {
+  ReadError error;
+  auto text = read_source_file(path, options, &error);
   if (!text) {
     FileId file = sources.add(path, "");
-    diags.error(DiagKind::FileNotFound, Span{file, 0, 0}, fmt::format("cannot open file '{}': {}", path, why));
+    diags.error(error.kind, Span{file, 0, 0}, fmt::format("cannot open file '{}': {}", path, error.why));
     return std::nullopt;
   }
-  return load_program_text(path, std::move(*text), sources, diags);
+  return load_program_text(path, std::move(*text), sources, diags, options);
 }
 
 std::optional<Program> load_program_text(const std::string& name, std::string text, SourceManager& sources,
-                                         DiagEngine& diags) {
+                                         DiagEngine& diags, const ReadOptions& options) {
   FileId file = sources.add(name, std::move(text));
   Module m = parse_module(sources, file, diags);
-  return Loader(sources, diags).finish_main(file, canonical_key(name), std::move(m));
+  return Loader(sources, diags, options).finish_main(file, canonical_key(name), std::move(m));
 }
 
 std::optional<Program> load_expression(std::string text, SourceManager& sources, DiagEngine& diags) {
@@ -222,7 +190,7 @@ std::optional<Program> load_expression(std::string text, SourceManager& sources,
   }
   for (Item& it : m.items) items.push_back(std::move(it));
   m.items = std::move(items);
-  return Loader(sources, diags).finish_main(file, "<expr>", std::move(m));
+  return Loader(sources, diags, ReadOptions{}).finish_main(file, "<expr>", std::move(m));
 }
 
 std::vector<std::string> stdlib_module_names() {

@@ -8,6 +8,7 @@
 
 #include "compiler/frontend/ast.hpp"
 #include "compiler/frontend/diag.hpp"
+#include "compiler/frontend/source_reader.hpp"
 
 namespace csg::fe {
 
@@ -20,10 +21,13 @@ struct Program {
 
 // Errors go to diags; the result is nullopt only when nothing usable was read
 // (missing main file). With errors, callers must stop after checking diags.
-std::optional<Program> load_program(const std::string& path, SourceManager& sources, DiagEngine& diags);
-// The same for a main module given as text (tests, stdin).
+std::optional<Program> load_program(const std::string& path, SourceManager& sources, DiagEngine& diags,
+                                    const ReadOptions& options = {});
+// The same for a main module given as text (tests, stdin); its imports are
+// read with options, relative to name's directory.
 std::optional<Program> load_program_text(const std::string& name, std::string text,
-                                         SourceManager& sources, DiagEngine& diags);
+                                         SourceManager& sources, DiagEngine& diags,
+                                         const ReadOptions& options = {});
 // For `csgc eval --expr`: the text is one expression; the result's main
 // module is a single `scene main = EXPR;` that imports every stdlib module.
 std::optional<Program> load_expression(std::string text, SourceManager& sources, DiagEngine& diags);

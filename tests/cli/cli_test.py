@@ -80,7 +80,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check("point", ["eval", SPHERE, "--point", "0.5", "0", "0"], 0, out="-0.75\n")
     check("point %.17g", ["eval", "--expr", "x / 3", "--point", "1", "0", "0"], 0, out="0.33333333333333331\n")
     check("box", ["eval", SPHERE, "--box", "0", "1", "0", "0", "0", "0"], 0, out_has="-1")
-    check("box empty range", ["eval", SPHERE, "--box", "1", "0", "0", "0", "0", "0"], 1, err_has="LO <= HI")
+    check("box empty range", ["eval", SPHERE, "--box", "1", "0", "0", "0", "0", "0"], 2, err_has="LO <= HI")
     check("gradient", ["eval", SPHERE, "--point", "1", "2", "3", "--gradient"], 0, out="2 4 6\n")
     check("float precision", ["eval", "--expr", "x / 3", "--point", "1", "0", "0", "--precision", "float"], 0,
           out="0.3333333432674408\n")
@@ -109,7 +109,7 @@ with tempfile.TemporaryDirectory() as tmp:
           err_has="[unknown-param]")
     check("param out of range", ["eval", os.path.join(ROOT, "examples/tour.csg"), "--point", "0", "0", "0",
                                  "--param", "radius=9"], 1, err_has="[param-value-out-of-range]")
-    check("param malformed", ["eval", SPHERE, "--point", "0", "0", "0", "--param", "radius"], 1,
+    check("param malformed", ["eval", SPHERE, "--point", "0", "0", "0", "--param", "radius"], 2,
           err_has="NAME=VALUE")
     check("ambiguous scene", ["eval", twoscenes, "--point", "1", "2", "3"], 1, err_has="[ambiguous-scene]")
     check("scene by name", ["eval", twoscenes, "--scene", "b", "--point", "1", "2", "3"], 0, out="2\n")
@@ -128,12 +128,12 @@ with tempfile.TemporaryDirectory() as tmp:
           out="1\n")
     check("render glsl exr", ["render", SPHERE, "-o", exr, "--size", "16x16", "--stats"], 0, err_has="glsl")
     check("render bad extension", ["render", SPHERE, "-o", os.path.join(tmp, "s.jpg")], 2, err_has=".png or .exr")
-    check("render bad size", ["render", SPHERE, "-o", png, "--size", "0x10"], 1, err_has="--size")
-    check("render bad eps", ["render", SPHERE, "-o", png, "--eps", "-1"], 1, err_has="--eps")
+    check("render bad size", ["render", SPHERE, "-o", png, "--size", "0x10"], 2, err_has="--size")
+    check("render bad eps", ["render", SPHERE, "-o", png, "--eps", "-1"], 2, err_has="--eps")
     check("render eps as power", ["render", SPHERE, "-o", png, "--size", "8x8", "--eps", "2^-10",
                                   "--backend", "reference"], 0)
-    check("render bad camera", ["render", SPHERE, "-o", png, "--camera", "eye=0,0,0,at=0,0,0"], 1, err_has="--camera")
-    check("render bad camera key", ["render", SPHERE, "-o", png, "--camera", "pos=1,2,3"], 1, err_has="unknown key")
+    check("render bad camera", ["render", SPHERE, "-o", png, "--camera", "eye=0,0,0,at=0,0,0"], 2, err_has="--camera")
+    check("render bad camera key", ["render", SPHERE, "-o", png, "--camera", "pos=1,2,3"], 2, err_has="unknown key")
     check("render error in file", ["render", bad, "-o", png], 1, err_has="[unknown-name]")
     check("render unwritable", ["render", SPHERE, "-o", os.path.join(tmp, "no/dir/x.png"), "--size", "8x8",
                                 "--backend", "reference"], 1)

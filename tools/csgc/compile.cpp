@@ -8,7 +8,9 @@
 #include "compiler/frontend/ast_dump.hpp"
 #include "compiler/ir/printer.hpp"
 #include "tools/csgc/commands.hpp"
+#include "tools/csgc/option_checks.hpp"
 #include "tools/csgc/output.hpp"
+#include "tools/csgc/sandbox_option.hpp"
 
 namespace csg::cli {
 namespace {
@@ -18,6 +20,7 @@ struct CompileArgs {
   std::string emit = "ir";
   std::string output;
   std::string scene;
+  std::string sandbox;
   bool no_opt = false;
   bool dump_passes = false;
   // --emit glsl: what the shader compiles in (the counts are uniforms).
@@ -58,6 +61,7 @@ int emit_glsl(driver::Compilation& c, const CompileArgs& a) {
 
 int run_compile(const CompileArgs& a) {
   driver::CompileOptions opts;
+  opts.sandbox_dir = a.sandbox;
   if (a.emit == "ast") opts.last_stage = driver::Stage::Check;
   if (a.no_opt) opts.last_stage = driver::Stage::Lower;
   if (a.dump_passes) opts.dump_after_each_pass = &std::cerr;
@@ -103,14 +107,17 @@ Runner add_compile_command(CLI::App& app) {
                   "Only this scene (ir), or the scene to compile (glsl; default: main, else the only one)");
   cmd->add_flag("--shadows", a->shadows, "glsl: compile in shadow rays (uniform u_shadow_eps)");
   cmd->add_option("--reflections", a->reflections,
-                  "glsl: compile in traced reflections; N, the chain length, is the uniform u_reflections");
+                  "glsl: compile in traced reflections; N, the chain length, is the uniform u_reflections")
+      ->check(CLI::Range(0, 16));
   cmd->add_option("--transparency", a->transparency,
                   "glsl: compile in up to 8 transparency layers; A, the default transparency, is the "
-                  "uniform u_transparency");
+                  "uniform u_transparency")
+      ->check(finite_number_check() & CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-outward-rounding", a->no_outward_rounding,
                 "glsl: drop the interval widening (unsound; only to measure the cost of soundness)");
   cmd->add_flag("--no-opt", a->no_opt, "Print the IR as lowered, before the passes");
   cmd->add_flag("--dump-passes", a->dump_passes, "Print the IR after each pass to standard error");
+  add_sandbox_option(*cmd, a->sandbox);
   return [a, cmd] {
     a->reflections_given = cmd->count("--reflections") > 0;
     a->transparency_given = cmd->count("--transparency") > 0;

@@ -13,6 +13,8 @@
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/evaluator.hpp"
+#include "tools/csgc/option_checks.hpp"
+#include "tools/csgc/sandbox_option.hpp"
 
 namespace csg::cli {
 namespace {
@@ -28,6 +30,7 @@ struct EvalArgs {
   double t = 0;
   std::vector<std::string> params;
   std::string precision = "double";
+  std::string sandbox;
 };
 
 // %.17g, except that every NaN prints as "nan" (printf shows its sign bit).
@@ -74,11 +77,7 @@ int run_batch(const Evaluator& ev, const EvalArgs& a, const std::string& path, b
   std::istream* in = &std::cin;
   std::string name = "<stdin>";
   if (path != "-") {
-    file.open(path);
-    if (!file) {
-      std::cerr << "csgc: error: cannot open '" << path << "'\n";
-      return kUserError;
-    }
+    if (!open_batch_file(path, a.sandbox, file)) return kUserError;
     in = &file;
     name = path;
   }
@@ -118,7 +117,12 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "csgc: error: --gradient works with --point and --points, not boxes\n";
     return kUsageError;
   }
+  if (std::string why; !a.box.empty() && !valid_box(a.box, why)) {
+    std::cerr << "csgc: error: --box: " << why << "\n";
+    return kUsageError;
+  }
   driver::CompileOptions opts;
+  opts.sandbox_dir = a.sandbox;
   auto c = a.expr.empty() ? driver::compile_file(a.file, opts) : driver::compile_expression(a.expr, opts);
   if (!c->ok()) {
     c->diags.print(std::cerr);
@@ -142,11 +146,6 @@ int run_eval(const EvalArgs& a) {
     return kOk;
   }
   if (!a.box.empty()) {
-    std::string why;
-    if (!valid_box(a.box, why)) {
-      std::cerr << "csgc: error: " << why << "\n";
-      return kUserError;
-    }
     print_box_result(ev, a.box);
     return kOk;
   }
@@ -167,10 +166,11 @@ Runner add_eval_command(CLI::App& app) {
   cmd->add_option("--boxes", a->boxes_file, "Enclose each 'X0 X1 Y0 Y1 Z0 Z1' line of this file ('-' = stdin)");
   cmd->add_flag("--gradient", a->gradient, "Print the gradient 'DX DY DZ' instead of the value");
   cmd->add_flag("--material", a->material, "Also print the material name at the point");
-  cmd->add_option("--t", a->t, "Time (the 4th coordinate)")->capture_default_str();
-  cmd->add_option("--param", a->params, "Set a parameter: NAME=VALUE (repeatable)");
+  cmd->add_option("--t", a->t, "Time (the 4th coordinate)")->check(finite_number_check())->capture_default_str();
+  cmd->add_option("--param", a->params, "Set a parameter: NAME=VALUE (repeatable)")->check(param_assignment_check());
   cmd->add_option("--precision", a->precision, "Arithmetic: double or float")
       ->check(CLI::IsMember({"double", "float"}))->capture_default_str();
+  add_sandbox_option(*cmd, a->sandbox);
   return [a] { return run_eval(*a); };
 }
 

@@ -9,29 +9,34 @@
 #include "runtime/render/reference/render_reference.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/evaluator.hpp"
+#include "tools/csgc/option_checks.hpp"
+#include "tools/csgc/sandbox_option.hpp"
 
 namespace csg::cli {
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("file", a.file, "The .csg (or .csgir) file")->required();
   cmd.add_option("--scene", a.scene, "The scene (default: 'main', else the only one)");
-  cmd.add_option("--size", a.size, "Image size WxH")->capture_default_str();
-  cmd.add_option("--eps", a.eps, "Bisection epsilon along the ray (a number or 2^N)")->capture_default_str();
-  cmd.add_option("--shadow-eps", a.shadow_eps, "Epsilon of shadow rays")->capture_default_str();
+  cmd.add_option("--size", a.size, "Image size WxH")->check(size_check())->capture_default_str();
+  cmd.add_option("--eps", a.eps, "Bisection epsilon along the ray (a number or 2^N)")
+      ->check(eps_check())->capture_default_str();
+  cmd.add_option("--shadow-eps", a.shadow_eps, "Epsilon of shadow rays")->check(eps_check())->capture_default_str();
   cmd.add_option("--max-steps", a.max_steps, "Interval evaluations per ray before the cap answers a hit")
       ->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd.add_option("--camera", a.camera, "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG (any subset; default frames the bounds)");
-  cmd.add_option("--t", a.t, "Time (the 4th coordinate)")->capture_default_str();
-  cmd.add_option("--param", a.params, "Set a parameter: NAME=VALUE (repeatable)");
+  cmd.add_option("--camera", a.camera, "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG (any subset; default frames the bounds)")
+      ->check(camera_check());
+  cmd.add_option("--t", a.t, "Time (the 4th coordinate)")->check(finite_number_check())->capture_default_str();
+  cmd.add_option("--param", a.params, "Set a parameter: NAME=VALUE (repeatable)")->check(param_assignment_check());
   cmd.add_flag("--shadows", a.shadows, "Cast shadow rays");
   cmd.add_option("--reflections", a.reflections, "Reflection rays per pixel chain")->check(CLI::Range(0, 16));
   cmd.add_option("--transparency", a.transparency, "Alpha of surfaces whose material sets none (0 = opaque)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_number_check() & CLI::Range(0.0, 1.0));
   cmd.add_flag("--gradient-shading", a.gradient_shading, "Color by the surface normal (the paper's gradient shading)");
   cmd.add_option("--backend", a.backend, "glsl (OpenGL, headless: see --gl) or reference (CPU, double precision)")
       ->check(CLI::IsMember({"glsl", "reference"}))->capture_default_str();
   cmd.add_option("--gl", a.gl, "GL context for glsl: auto (an EGL GPU device, else OSMesa), osmesa or egl")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}))->capture_default_str();
+  add_sandbox_option(cmd, a.sandbox);
 }
 
 bool parse_size(const std::string& text, int& w, int& h) {
@@ -114,7 +119,9 @@ std::optional<PreparedRender> prepare_render(const RenderArgs& a) {
     }
   }
   PreparedRender p;
-  p.compilation = driver::compile_file(a.file, {});
+  driver::CompileOptions options;
+  options.sandbox_dir = a.sandbox;
+  p.compilation = driver::compile_file(a.file, options);
   if (!p.compilation->ok()) {
     p.compilation->diags.print(std::cerr);
     return std::nullopt;

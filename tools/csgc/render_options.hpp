@@ -29,6 +29,7 @@ struct RenderArgs {
   bool gradient_shading = false;
   std::string backend = "glsl";
   std::string gl = "auto";  // the GL context of --backend glsl: auto, osmesa or egl
+  std::string sandbox;
 };
 
 void add_render_options(CLI::App& cmd, RenderArgs& a);

@@ -75,7 +75,7 @@ TEST_F(LoaderTest, ImportingADirectory) {
   write("d/x.csg", "");
   write("main.csg", "import \"d\";\n");
   load("main.csg");
-  ASSERT_EQ(kinds(), std::vector<DiagKind>{DiagKind::FileNotFound});
+  ASSERT_EQ(kinds(), std::vector<DiagKind>{DiagKind::NotARegularFile});
 }
 
 TEST_F(LoaderTest, CycleOfTwoFiles) {
