@@ -121,5 +121,25 @@ with tempfile.TemporaryDirectory() as tmp:
     check("too large", ["check", big], 1, err_has="it is larger than the limit of 64 MiB [file-too-large]")
     check("vanished", ["check", os.path.join(box, "gone.csg")] + sb, 1, err_has="no such file [file-not-found]")
 
+    # bench names its CSV and plot after the file: a hostile name runs nothing (no shell, quoted for gnuplot).
+    hostile_dir = os.path.join(box, "hostile")
+    os.makedirs(hostile_dir)
+    sphere_text = open(os.path.join(ROOT, "examples/paper/primitives/sphere.csg")).read()
+    for name, extra, rc in [("x';touch SHELL_RAN;'.csg", [], 0), ("it's.csg", [], 0),
+                            ("p.csg", ["--plot", "p.png'\nsystem('touch GNUPLOT_RAN')\nset output 'q.png"], 1)]:
+        write(os.path.join(hostile_dir, name), sphere_text)
+        count += 1
+        p = subprocess.run([CSGC, "bench", name, "--size", "8x8", "--backend", "reference", "--runs", "1",
+                            "--eps-sweep", "2^-4:2^-4"] + extra + sb, cwd=hostile_dir, capture_output=True,
+                           text=True, timeout=60)
+        made = os.listdir(hostile_dir)
+        ran = [f for f in made if f in ("SHELL_RAN", "GNUPLOT_RAN")]
+        plot = name[:-4] + ".png"
+        ok = p.returncode == rc and not ran and (rc != 0 or "bench-" + plot in made)
+        print(("ok   " if ok else "FAIL ") + f"bench {name!r} {extra}" +
+              ("" if ok else f": exit {p.returncode}, ran {ran}, files {made}: {p.stderr[-300:]!r}"))
+        if not ok:
+            failures.append(f"bench {name!r}")
+
 print(f"{count - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

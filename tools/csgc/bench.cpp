@@ -3,6 +3,7 @@
 // reported; compile time apart), compared with a finer reference render of
 // the same backend, and written as CSV plus a gnuplot PNG of time against error.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,11 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #include "runtime/image/compare.hpp"
@@ -58,28 +63,66 @@ bool parse_sweep(const std::string& text, std::vector<int>& exps) {
   return !exps.empty() && exps.size() <= 64;
 }
 
-bool write_plot(const std::string& csv, const std::string& png, const std::string& title) {
+// A gnuplot single-quoted string ('' is a quote inside). The names come from
+// the command line and from the .csg file's name, which may be anyone's:
+// nothing in them may end the string or the line (gnuplot runs commands).
+std::optional<std::string> gnuplot_string(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return std::nullopt;
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+// gnuplot SCRIPT without a shell, its output to standard error.
+bool run_gnuplot(const std::string& script) {
+  std::string arg = script.rfind('-', 0) == 0 ? "./" + script : script;  // never an option
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  char* argv[] = {const_cast<char*>("gnuplot"), arg.data(), nullptr};
+  pid_t pid = 0;
+  int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return false;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return false;
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Writes the plot; on failure returns why.
+std::optional<std::string> write_plot(const std::string& csv, const std::string& png, std::string title) {
+  for (char& c : title) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  auto csv_q = gnuplot_string(csv);
+  auto png_q = gnuplot_string(png);
+  if (!csv_q || !png_q) return std::string("the CSV or plot file name has a control character");
   std::string script = png + ".gp";
   {
     std::ofstream gp(script);
     gp << "set terminal pngcairo size 900,600\n"
-       << "set output '" << png << "'\n"
+       << "set output " << *png_q << "\n"
        << "set datafile separator ','\n"
-       << "set title '" << title << "' noenhanced\n"
+       << "set title " << *gnuplot_string(title) << " noenhanced\n"
        << "set xlabel 'render time per frame (ms, median)'\n"
        << "set ylabel 'depth RMS error vs the fine reference'\n"
        << "set y2label 'hit-mask mismatch (fraction of pixels)'\n"
        << "set logscale y\nset logscale y2\nset ytics nomirror\nset y2tics\nset grid\n"
        << "set format y '%g'\nset format y2 '%g'\n"
        << "set key top right\n"
-       << "plot '" << csv << "' skip 1 using 3:($7>0?$7:1e-12) with linespoints pt 7 title 'depth RMS', "
+       << "plot " << *csv_q << " skip 1 using 3:($7>0?$7:1e-12) with linespoints pt 7 title 'depth RMS', "
        << "'' skip 1 using 3:($7>0?$7:1e-12):(sprintf('2^{%d}', $2)) with labels offset 1,1 notitle, "
        << "'' skip 1 using 3:($6>0?$6:1e-9) axes x1y2 with linespoints pt 5 title 'mask mismatch'\n";
   }
-  std::string cmd = "gnuplot '" + script + "' 2>&1";
-  int rc = std::system(cmd.c_str());
+  bool ok = run_gnuplot(script);
   std::remove(script.c_str());
-  return rc == 0;
+  if (!ok) return std::string("gnuplot failed");
+  return std::nullopt;
 }
 
 int run_bench(const BenchArgs& a) {
@@ -139,8 +182,8 @@ int run_bench(const BenchArgs& a) {
   }
   out.close();
   std::cerr << "wrote " << csv << "\n";
-  if (!write_plot(csv, png, stem + " (" + a.render.backend + ", " + a.render.size + ")")) {
-    std::cerr << "csgc: error: gnuplot failed; the CSV is complete (" << csv << ")\n";
+  if (auto why = write_plot(csv, png, stem + " (" + a.render.backend + ", " + a.render.size + ")")) {
+    std::cerr << "csgc: error: " << *why << "; the CSV is complete (" << csv << ")\n";
     return kUserError;
   }
   std::cerr << "wrote " << png << "\n";
