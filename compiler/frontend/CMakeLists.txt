@@ -15,6 +15,7 @@ add_library(csg_frontend STATIC
   ast.cpp
   ast_dump.cpp
   source_printer.cpp
+  source_reader.cpp
   loader.cpp)
 target_include_directories(csg_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_frontend
