@@ -324,6 +324,8 @@ ia::Interval<T> eval_box(const Function& fn, ia::Interval<T> x, ia::Interval<T> 
 CSG_INSTANTIATE(float)
 CSG_INSTANTIATE(double)
 #undef CSG_INSTANTIATE
+// Points in long double: the tests' oracle, wider than the double boxes.
+template class PointEvaluator<long double>;
 
 Function surface_function(const Function& fn) {
   Function f = fn;

@@ -50,6 +50,7 @@ template <class T> T pow(T a, T b) {
 // (IEEE's atan2(+-0, +-0) = +-0 or +-pi depends on zero signs, which reals lack).
 template <class T> T atan2(T a, T b) {
   if (a == 0 && b == 0) return nan<T>();
+  if (a == 0) return std::atan2(T(0), b);  // one zero: (b < 0, -0) has angle pi, as in the box evaluator
   return std::atan2(a, b);
 }
 

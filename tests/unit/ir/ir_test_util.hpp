@@ -67,6 +67,9 @@ struct DagOptions {
   bool booleans = true;       // comparisons, logic, select
   bool smooth_only = false;   // only differentiable-almost-everywhere, no pow/log domain edges
   bool allow_pow = true;
+  // Percent of binary-op operands that are a fresh constant the rewrite rules
+  // look for (0, -0, 1, -1, 2, 0.5), on either side.
+  int rule_constant_percent = 0;
 };
 
 // A module with two params, two materials and one scene of about `size`
@@ -96,6 +99,12 @@ inline Module random_module(std::uint32_t seed, const DagOptions& opt = {}) {
     binary.push_back(Op::Atan2);
   }
   auto operand = [&]() { return nums[nums.size() - 1 - pick(std::min<std::size_t>(nums.size(), 6))]; };
+  const double rule_consts[] = {0.0, -0.0, 1.0, -1.0, 2.0, 0.5};
+  auto binary_operand = [&]() {
+    if (opt.rule_constant_percent > 0 && static_cast<int>(pick(100)) < opt.rule_constant_percent)
+      return b.constant(rule_consts[pick(std::size(rule_consts))]);
+    return operand();
+  };
   while (fn.instrs.size() < static_cast<std::size_t>(opt.size)) {
     const std::size_t kind = pick(10);
     if (kind == 0) {
@@ -107,7 +116,13 @@ inline Module random_module(std::uint32_t seed, const DagOptions& opt = {}) {
       const ValueId a = operand();
       nums.push_back(o == Op::Pown ? b.pown(a, static_cast<std::int64_t>(pick(9)) - 3) : b.op(o, a));
     } else if (kind <= 7 || !opt.booleans) {
-      nums.push_back(b.op(binary[pick(binary.size())], operand(), operand()));
+      if (opt.rule_constant_percent == 0) {  // the DAGs of the seeds other tests pin down
+        nums.push_back(b.op(binary[pick(binary.size())], operand(), operand()));
+      } else {
+        const Op o = binary[pick(binary.size())];
+        const ValueId lhs = binary_operand();
+        nums.push_back(b.op(o, lhs, binary_operand()));
+      }
     } else if (kind == 8) {
       const Op cmp[] = {Op::Lt, Op::Le, Op::Gt, Op::Ge, Op::Eq, Op::Ne};
       bools.push_back(b.op(cmp[pick(6)], operand(), operand()));

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <random>
 #include <sstream>
 
@@ -118,33 +120,150 @@ TEST(Simplify, Rules) {
   }
 }
 
-// Equal, both NaN, NaN refined into a number, or close: pown merging rounds
-// differently, and mod/sin/floor downstream can amplify that.
-bool preserved(double before, double after) {
-  if (std::isnan(before)) return true;
+// Numbers equal or close: pown merging rounds differently, and mod/sin/floor
+// downstream can amplify that.
+bool close(double before, double after) {
   if (before == after) return true;
   return std::fabs(before - after) <= 1e-6 * std::fmax(std::fabs(before), std::fabs(after));
 }
 
-TEST(Pipeline, PreservesPointValuesOnRandomDags) {
+// True when the original evaluation at this point went through one of the
+// refinements the pass contract allows (docs/ir.md): pow with an integer
+// exponent on its NaN domain (pown defines it), or inf - inf (a - a -> 0).
+// Only there may the value after differ from the value before.
+bool refinable(const ir::PointEvaluator<double>& f) {
+  const auto v = f.values();
+  for (std::size_t i = 0; i < f.tape().steps.size(); ++i) {
+    const ir::Tape::Step& s = f.tape().steps[i];
+    if (!std::isnan(v[i])) continue;
+    const double a = v[s.a], b = v[s.b];
+    if (s.op == ir::Op::Pow && std::floor(b) == b && (a < 0 || a == 0)) return true;
+    if (s.op == ir::Op::Sub && std::isinf(a) && a == b) return true;
+  }
+  return false;
+}
+
+struct Tally {
+  long informative = 0;  // both numbers, equal or close
+  long undefined = 0;    // NaN before and after
+  long refined = 0;      // an allowed refinement at that point
+};
+
+// Before and after at one point: NaN-ness must agree and numbers stay close,
+// except at a point where the original went through an allowed refinement.
+bool compare(double before, double after, bool may_refine, Tally& n) {
+  if (std::isnan(before) && std::isnan(after)) return ++n.undefined, true;
+  if (!std::isnan(before) && !std::isnan(after) && close(before, after)) return ++n.informative, true;
+  if (may_refine) return ++n.refined, true;
+  return false;
+}
+
+// How many operands of the original are constants the rewrite rules look for.
+int rule_constant_operands(const ir::Function& fn) {
+  int n = 0;
+  for (const ir::Instr& in : fn.instrs) {
+    for (int k = 0; k < ir::op_info(in.op).arity; ++k) {
+      const ir::Instr& a = fn.instrs[in.args[k]];
+      if (a.op != ir::Op::Const) continue;
+      n += a.imm == 0 || a.imm == 1 || a.imm == -1 || a.imm == 2 || a.imm == 0.5;
+    }
+  }
+  return n;
+}
+
+// The point value, evaluated in long double (closer to the real value than
+// either double evaluation), lies in the box.
+bool holds(ia::Interval<double> r, long double v, long double rel_slack = 0) {
+  if (!std::isfinite(v)) return true;  // undefined (or 1/0): no real value to enclose
+  const long double slack = rel_slack * std::fabs(v);
+  return !r.is_empty() && static_cast<long double>(r.lo) - slack <= v && v <= static_cast<long double>(r.hi) + slack;
+}
+
+// Every step of the last evaluation finite: a value reached through 1/0 or
+// overflow (say -3 / (1 / -0) = 0) is no real value for a box to hold.
+bool finite_steps(const ir::PointEvaluator<long double>& f) {
+  for (long double v : f.values())
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
+// const_fold folds inexact ops (cbrt, log, ...) to their double value, a
+// point that need not hold the real value: the result's enclosure can miss
+// the original's real value by the folds' rounding. Until constants are
+// enclosures (docs/ir.md), that comparison allows this much, and counts it.
+constexpr long double kFoldSlack = 1e-12L;
+
+TEST(Pipeline, PreservesPointValuesAndEnclosuresOnRandomDags) {
+  using I = ia::Interval<double>;
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-3, 3);
-  int shrunk = 0;
-  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
-    const ir::Module before = ir::test::random_module(seed, {.size = 30});
+  std::uniform_real_distribution<double> u(-3, 3), unit(0, 1);
+  int shrunk = 0, rule_operands = 0;
+  Tally n;
+  long boxes_checked = 0, fold_slack_used = 0;
+  constexpr int kSeeds = 300, kPoints = 20;
+  for (std::uint32_t seed = 1; seed <= kSeeds; ++seed) {
+    const ir::Module before = ir::test::random_module(seed, {.size = 30, .rule_constant_percent = 35});
     ir::Module after_m = before;
     run_pipeline(after_m, {});
     shrunk += after_m.scenes[0].instrs.size() < before.scenes[0].instrs.size();
+    rule_operands += rule_constant_operands(before.scenes[0]);
     const auto params = ir::default_params(before);
-    ir::PointEvaluator<double> f(before.scenes[0]), g(after_m.scenes[0]);
-    for (int k = 0; k < 20; ++k) {
+    const ir::Function &fb = before.scenes[0], &fa = after_m.scenes[0];
+    ir::PointEvaluator<double> f(fb), g(fa);
+    const auto context = [&] {
+      return "seed " + std::to_string(seed) + "\nbefore:\n" + ir::print_module(before) + "after:\n" +
+             ir::print_module(after_m);
+    };
+    for (int k = 0; k < kPoints; ++k) {
       const double x = u(rng), y = u(rng), z = u(rng), t = u(rng);
       const auto a = f.eval(x, y, z, t, params), b = g.eval(x, y, z, t, params);
-      ASSERT_TRUE(preserved(a.field, b.field) && preserved(a.material, b.material))
-          << "seed " << seed << " at " << x << "," << y << "," << z << ": " << a.field << " -> " << b.field
-          << "\nbefore:\n" << ir::print_module(before) << "after:\n" << ir::print_module(after_m);
+      const bool may_refine = refinable(f);
+      ASSERT_TRUE(compare(a.field, b.field, may_refine, n) && compare(a.material, b.material, may_refine, n))
+          << "at " << x << "," << y << "," << z << "," << t << ": field " << a.field << " -> " << b.field
+          << ", material " << a.material << " -> " << b.material << "\n" << context();
+    }
+    // Enclosures before and after the passes hold the long double point
+    // values of the original (and of the result) over random boxes.
+    ir::BoxEvaluator<double> fbox(fb), gbox(fa);
+    ir::PointEvaluator<long double> fl(fb), gl(fa);
+    for (int k = 0; k < 4; ++k) {
+      double lo[4], hi[4];
+      const double w = std::pow(10.0, -3.0 * unit(rng)) * 6;
+      for (int c = 0; c < 4; ++c) {
+        lo[c] = -3 + unit(rng) * (6 - w);
+        hi[c] = lo[c] + w;
+      }
+      const I bx = I::of(lo[0], hi[0]), by = I::of(lo[1], hi[1]), bz = I::of(lo[2], hi[2]), bt = I::of(lo[3], hi[3]);
+      const I rb = fbox.eval(bx, by, bz, bt, params), ra = gbox.eval(bx, by, bz, bt, params);
+      for (int s = 0; s < 6; ++s) {
+        long double p[4];
+        for (int c = 0; c < 4; ++c) p[c] = s < 2 ? (s == 0 ? lo[c] : hi[c]) : lo[c] + unit(rng) * (hi[c] - lo[c]);
+        const long double vb = fl.eval(p[0], p[1], p[2], p[3], params).field;
+        const long double va = gl.eval(p[0], p[1], p[2], p[3], params).field;
+        const bool real_b = finite_steps(fl), real_a = finite_steps(gl);
+        if (!real_b && !real_a) continue;
+        ++boxes_checked;
+        fold_slack_used += real_b && !holds(ra, vb);
+        ASSERT_TRUE(!real_b || (holds(rb, vb) && holds(ra, vb, kFoldSlack)))
+            << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
+            << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value before "
+            << static_cast<double>(vb) << "; enclosure before [" << rb.lo << ", " << rb.hi << "], after [" << ra.lo
+            << ", " << ra.hi << "]\n" << context();
+        ASSERT_TRUE(!real_a || holds(ra, va))
+            << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
+            << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value after "
+            << static_cast<double>(va) << "; enclosure after [" << ra.lo << ", " << ra.hi << "]\n" << context();
+      }
     }
   }
+  const long total = 2L * kSeeds * kPoints;
+  std::printf("pipeline on %d DAGs: %d rule-constant operands; of %ld comparisons %ld informative, %ld undefined, "
+              "%ld refined; %ld box samples, %ld held by the original's enclosure only (folded constants)\n",
+              kSeeds, rule_operands, total, n.informative, n.undefined, n.refined, boxes_checked, fold_slack_used);
+  EXPECT_EQ(n.informative + n.undefined + n.refined, total);
+  EXPECT_GE(n.informative, total * 85 / 100);
+  EXPECT_LE(n.refined, total * 2 / 100);
+  EXPECT_GE(rule_operands, 2 * kSeeds);
   EXPECT_GT(shrunk, 250);
 }
 
