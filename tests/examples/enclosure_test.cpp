@@ -1,6 +1,8 @@
 // For every example scene: the interval enclosure over random boxes holds
-// the point values sampled inside them (double and float), and every example
-// compiles. This is the fidget-style check of the whole pipeline: front end,
+// the point values sampled inside them (double and float boxes), and every
+// example compiles. The points are evaluated wider than the box (long double
+// for double boxes, double for float boxes): nearer the real value than the
+// box's own precision, so a bound rounded the wrong way shows. This is the fidget-style check of the whole pipeline: front end,
 // lowering, passes and the interval interpreter together.
 #include <gtest/gtest.h>
 
@@ -15,10 +17,15 @@ namespace {
 
 class EnclosureTest : public ::testing::TestWithParam<std::string> {};
 
+template <class T> struct Wider;
+template <> struct Wider<double> { using type = long double; };
+template <> struct Wider<float> { using type = double; };
+
 template <class T>
 void check_scene(const ir::Module& m, const ir::Function& fn, std::uint64_t seed) {
   using I = ia::Interval<T>;
-  ir::PointEvaluator<T> point(fn);
+  using W = typename Wider<T>::type;
+  ir::PointEvaluator<W> point(fn);
   ir::BoxEvaluator<T> box(fn);
   std::vector<double> params = ir::default_params(m);
   std::mt19937_64 rng(seed);
@@ -46,12 +53,13 @@ void check_scene(const ir::Module& m, const ir::Function& fn, std::uint64_t seed
         q[a] = static_cast<T>(lo[a] + static_cast<T>(u) * (hi[a] - lo[a]));
         if (q[a] > hi[a]) q[a] = hi[a];
       }
-      T v = point.eval(q[0], q[1], q[2], t, params).field;
+      const W v = point.eval(static_cast<W>(q[0]), static_cast<W>(q[1]), static_cast<W>(q[2]), static_cast<W>(t),
+                             params).field;
       if (std::isnan(v)) continue;  // undefined there: no surface, nothing to enclose
-      bool inside = !r.is_empty() && r.lo <= v && v <= r.hi;
+      bool inside = !r.is_empty() && static_cast<W>(r.lo) <= v && v <= static_cast<W>(r.hi);
       if (!inside) {
         ++failures;
-        ADD_FAILURE() << fn.name << ": value " << v << " at (" << q[0] << ", " << q[1] << ", " << q[2]
+        ADD_FAILURE() << fn.name << ": value " << static_cast<double>(v) << " at (" << q[0] << ", " << q[1] << ", " << q[2]
                       << ") t=" << t << " outside the enclosure [" << r.lo << ", " << r.hi << "] of box [" << lo[0]
                       << ", " << hi[0] << "] x [" << lo[1] << ", " << hi[1] << "] x [" << lo[2] << ", " << hi[2]
                       << "] (" << (sizeof(T) == 8 ? "double" : "float") << ")";

@@ -125,14 +125,28 @@ TEST(Extremes, EmptyPropagates) {
   EXPECT_TRUE(valid(e));
 }
 
+// r holds the long double reference (the double library's value would share
+// the errors of the code under test).
+template <class T> bool holds(ia::Interval<T> r, long double ref) {
+  return !r.is_empty() && static_cast<long double>(r.lo) <= ref && ref <= static_cast<long double>(r.hi);
+}
+
 TEST(Extremes, TrigHugeArguments) {
-  for (double v : {1e300, -1e300, 1e22, 0x1p1023, 1e17}) {
+  for (double v : {1e300, -1e300, 1e22, 0x1p1023, 1e17, 1e6, 0x1p60, 355.0, 103993.0}) {
     const Intervald x = Intervald::point(v);
     const Intervald s = ia::sin(x), c = ia::cos(x), t = ia::tan(x);
-    EXPECT_TRUE(s.contains(std::sin(v))) << v << " " << str(s);
-    EXPECT_TRUE(c.contains(std::cos(v))) << v << " " << str(c);
-    EXPECT_TRUE(t.contains(std::tan(v))) << v << " " << str(t);
+    const long double w = v;
+    EXPECT_TRUE(holds(s, std::sin(w))) << v << " " << str(s);
+    EXPECT_TRUE(holds(c, std::cos(w))) << v << " " << str(c);
+    EXPECT_TRUE(holds(t, std::tan(w))) << v << " " << str(t);
     EXPECT_TRUE(subset(s, Intervald::of(-1.0, 1.0)));
+  }
+  for (float v : {1e30f, -1e30f, 1e10f, 0x1p100f, 355.0f, 103993.0f}) {
+    const Intervalf x = Intervalf::point(v);
+    const long double w = v;
+    EXPECT_TRUE(holds(ia::sin(x), std::sin(w))) << v << " " << str(ia::sin(x));
+    EXPECT_TRUE(holds(ia::cos(x), std::cos(w))) << v << " " << str(ia::cos(x));
+    EXPECT_TRUE(holds(ia::tan(x), std::tan(w))) << v << " " << str(ia::tan(x));
   }
   EXPECT_EQ(ia::sin(Intervald::point(1e300)), Intervald::of(-1.0, 1.0));
   EXPECT_EQ(ia::cos(Intervalf::point(1e30f)), Intervalf::of(-1.0f, 1.0f));
@@ -146,7 +160,7 @@ TEST(Extremes, TrigHugeArguments) {
   EXPECT_EQ(s.hi, 1.0);
   EXPECT_LE(ia::ulp_distance(s.lo, std::sin(1.0)), 8);  // sin 1 < sin 2
   const Intervald s2 = ia::sin(Intervald::of(1e6, 1e6 + 1.0));
-  EXPECT_TRUE(s2.contains(std::sin(1e6)) && s2.contains(std::sin(1e6 + 1.0)));
+  EXPECT_TRUE(holds(s2, std::sin(1e6L)) && holds(s2, std::sin(1e6L + 1.0L)));
   EXPECT_LT(s2.hi - s2.lo, 2.0);
   EXPECT_EQ(ia::cos(Intervald::point(0.0)), Intervald::point(1.0));
 }

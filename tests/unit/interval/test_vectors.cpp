@@ -1,15 +1,19 @@
 // IEEE 1788 (ITF1788) vectors: for every row of an op we implement, our
 // result must contain the expected (tightest) `out`, in binary64 and binary32.
-// Prints how many rows are also tight. A missing vector directory fails.
+// Prints how many rows are also tight and asserts those counts never drop
+// (kTight*). A missing vector directory, or a row of one of our ops that does
+// not parse, fails.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ia_test_support.hpp"
@@ -30,15 +34,17 @@ struct Arg {
   bool empty = false;
 };
 
-double parse_num(const std::string& s) {
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+// A bound: a C99 hex float, or +-inf. False on anything else.
+bool parse_num(const std::string& s, double& v) {
+  if (s == "inf") return v = std::numeric_limits<double>::infinity(), true;
+  if (s == "-inf") return v = -std::numeric_limits<double>::infinity(), true;
   char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') throw std::runtime_error("bad number " + s);
-  return v;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end != s.c_str() && *end == '\0';
 }
 
+// `empty`, `i:N` or `lo,hi`; false on anything else (the ops we test take no
+// other encoding, so a false is a malformed row).
 bool parse_arg(const std::string& s, Arg& a) {
   if (s == "empty") {
     a.empty = true;
@@ -46,14 +52,13 @@ bool parse_arg(const std::string& s, Arg& a) {
   }
   if (s.rfind("i:", 0) == 0) {
     a.is_int = true;
-    a.n = std::strtol(s.c_str() + 2, nullptr, 10);
-    return true;
+    char* end = nullptr;
+    a.n = std::strtol(s.c_str() + 2, &end, 10);
+    return s.size() > 2 && *end == '\0';
   }
   const auto comma = s.find(',');
-  if (comma == std::string::npos) return false;  // n:, b: and other encodings: not ours
-  a.lo = parse_num(s.substr(0, comma));
-  a.hi = parse_num(s.substr(comma + 1));
-  return true;
+  if (comma == std::string::npos) return false;
+  return parse_num(s.substr(0, comma), a.lo) && parse_num(s.substr(comma + 1), a.hi) && a.lo <= a.hi;
 }
 
 template <class T> ia::Interval<T> to_interval(const Arg& a) {
@@ -118,15 +123,17 @@ template <class T> std::map<std::string, Count> run_file(const std::string& file
     std::vector<std::string> col;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, '\t');) col.push_back(c);
-    if (col.size() < 6) continue;
-    const auto it = table.find(col[0]);
-    if (it == table.end()) continue;
-    const int nin = std::atoi(col[1].c_str());
-    std::vector<Arg> args(static_cast<std::size_t>(nin));
+    const auto it = col.empty() ? table.end() : table.find(col[0]);
+    if (it == table.end()) continue;  // an op we do not implement
+    const int nin = col.size() >= 6 ? std::atoi(col[1].c_str()) : 0;
+    std::vector<Arg> args(static_cast<std::size_t>(nin >= 1 && nin <= 3 ? nin : 0));
     Arg out;
-    bool ok = parse_arg(col[5], out);
-    for (int i = 0; i < nin; ++i) ok = ok && parse_arg(col[static_cast<std::size_t>(2 + i)], args[static_cast<std::size_t>(i)]);
-    if (!ok) continue;
+    bool ok = col.size() >= 6 && nin >= 1 && nin <= 3 && parse_arg(col[5], out);
+    for (int i = 0; ok && i < nin; ++i) ok = parse_arg(col[static_cast<std::size_t>(2 + i)], args[static_cast<std::size_t>(i)]);
+    if (!ok) {
+      ADD_FAILURE() << file << ": a row of " << col[0] << " that does not parse: " << line;
+      continue;
+    }
     const I<T> want = to_interval<T>(out);
     const I<T> got = it->second(args);
     Count& c = counts[col[0]];
@@ -155,15 +162,45 @@ void report(const char* title, const std::map<std::string, Count>& c) {
               100.0 * total.tight / (total.rows > 0 ? total.rows : 1));
 }
 
-template <class T> void run(const char* file, const char* title, std::size_t min_ops) {
+// Rows and tight results per op, as measured when this table was last
+// updated: rows must match (a lost row is a lost check) and tight results
+// may only grow. Raise the numbers when an op gets tighter.
+using Expected = std::map<std::string, std::pair<int, int>>;
+const Expected kTight64 = {
+    {"abs", {20, 20}},    {"add", {36, 16}},        {"atan2", {376, 221}},     {"ceil", {29, 29}},
+    {"convexHull", {10, 10}}, {"cos", {55, 18}},    {"div", {346, 288}},       {"exp", {21, 7}},
+    {"floor", {25, 25}},  {"intersection", {10, 10}}, {"log", {24, 10}},       {"max", {19, 19}},
+    {"min", {19, 19}},    {"mul", {121, 85}},       {"neg", {14, 14}},         {"pos", {14, 14}},
+    {"pow", {1428, 1106}}, {"pown", {174, 116}},    {"recip", {26, 19}},       {"sign", {18, 18}},
+    {"sin", {55, 26}},    {"sqr", {16, 5}},         {"sqrt", {17, 6}},         {"sub", {36, 16}},
+    {"tan", {66, 46}}};
+const Expected kTight32 = {
+    {"abs", {4, 4}},      {"add", {25, 15}},        {"atan2", {275, 191}},     {"ceil", {4, 4}},
+    {"convexHull", {6, 6}}, {"cos", {12, 12}},      {"div", {343, 282}},       {"exp", {7, 7}},
+    {"floor", {4, 4}},    {"intersection", {8, 8}}, {"log", {10, 10}},         {"max", {19, 19}},
+    {"min", {19, 19}},    {"mul", {115, 81}},       {"neg", {14, 14}},         {"pos", {14, 14}},
+    {"pow", {662, 649}},  {"pown", {97, 95}},       {"recip", {25, 19}},       {"sign", {18, 18}},
+    {"sin", {12, 12}},    {"sqr", {10, 2}},         {"sqrt", {13, 4}},         {"sub", {25, 15}},
+    {"tan", {16, 16}}};
+
+template <class T> void run(const char* file, const char* title, const Expected& expected) {
   const std::string path = std::string(CSG_IA_VECTORS_DIR) + "/" + file;
   const auto counts = run_file<T>(path);
   report(title, counts);
-  EXPECT_GE(counts.size(), min_ops) << "too few ops found in " << path;
-  for (const auto& [op, n] : counts) EXPECT_EQ(n.contained, n.rows) << op;
+  for (const auto& [op, n] : counts) {
+    EXPECT_EQ(n.contained, n.rows) << op;
+    EXPECT_TRUE(expected.count(op)) << op << ": not in the expected table";
+  }
+  for (const auto& [op, want] : expected) {
+    const auto it = counts.find(op);
+    const Count n = it == counts.end() ? Count{} : it->second;
+    EXPECT_EQ(n.rows, want.first) << op << ": rows";
+    EXPECT_GE(n.tight, want.second) << op << ": fewer tight results than before";
+    if (n.tight > want.second) std::printf("note: %s is tight on %d rows now (table says %d)\n", op.c_str(), n.tight, want.second);
+  }
 }
 
-TEST(Ieee1788Vectors, Binary64) { run<double>("binary64.tsv", "binary64 (Intervald)", 24); }
-TEST(Ieee1788Vectors, Binary32) { run<float>("binary32.tsv", "binary32 (Intervalf)", 20); }
+TEST(Ieee1788Vectors, Binary64) { run<double>("binary64.tsv", "binary64 (Intervald)", kTight64); }
+TEST(Ieee1788Vectors, Binary32) { run<float>("binary32.tsv", "binary32 (Intervalf)", kTight32); }
 
 }  // namespace
