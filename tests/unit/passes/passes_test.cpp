@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 #include <random>
 #include <sstream>
 
@@ -129,7 +130,8 @@ bool close(double before, double after) {
 
 // True when the original evaluation at this point went through one of the
 // refinements the pass contract allows (docs/ir.md): pow with an integer
-// exponent on its NaN domain (pown defines it), or inf - inf (a - a -> 0).
+// exponent on its NaN domain (pown defines it), or inf - inf or NaN - NaN
+// (a - a -> 0, also once cse has made two equal operands one).
 // Only there may the value after differ from the value before.
 bool refinable(const ir::PointEvaluator<double>& f) {
   const auto v = f.values();
@@ -138,7 +140,7 @@ bool refinable(const ir::PointEvaluator<double>& f) {
     if (!std::isnan(v[i])) continue;
     const double a = v[s.a], b = v[s.b];
     if (s.op == ir::Op::Pow && std::floor(b) == b && (a < 0 || a == 0)) return true;
-    if (s.op == ir::Op::Sub && std::isinf(a) && a == b) return true;
+    if (s.op == ir::Op::Sub && ((std::isinf(a) && a == b) || (std::isnan(a) && std::isnan(b)))) return true;
   }
   return false;
 }
@@ -187,11 +189,25 @@ bool finite_steps(const ir::PointEvaluator<long double>& f) {
   return true;
 }
 
-// const_fold folds inexact ops (cbrt, log, ...) to their double value, a
-// point that need not hold the real value: the result's enclosure can miss
-// the original's real value by the folds' rounding. Until constants are
-// enclosures (docs/ir.md), that comparison allows this much, and counts it.
-constexpr long double kFoldSlack = 1e-12L;
+// const_fold folds in double: a fold of an inexact op is a point that need
+// not hold the real value (floor(1 / 0.001) folds to 1000; the real value for
+// the double 0.001 is 999.99... and its floor 999). Until constants are
+// enclosures, the result's enclosure is held to the original's double point
+// value (within the rounding of pown merging), and the misses of the long
+// double value are counted, not failed.
+constexpr long double kMergeSlack = 1e-12L;
+
+// The number-valued instructions that compute something (not inputs or
+// constants): each becomes the field of one variant, so no rewrite hides in
+// dead code or under an op that drops a sign.
+std::vector<ir::ValueId> computed_numbers(const ir::Function& fn) {
+  std::vector<ir::ValueId> out;
+  for (std::size_t i = 0; i < fn.instrs.size(); ++i) {
+    const ir::OpInfo& info = ir::op_info(fn.instrs[i].op);
+    if (info.result == ir::ValueType::F && info.arity > 0) out.push_back(static_cast<ir::ValueId>(i));
+  }
+  return out;
+}
 
 TEST(Pipeline, PreservesPointValuesAndEnclosuresOnRandomDags) {
   using I = ia::Interval<double>;
@@ -199,72 +215,83 @@ TEST(Pipeline, PreservesPointValuesAndEnclosuresOnRandomDags) {
   std::uniform_real_distribution<double> u(-3, 3), unit(0, 1);
   int shrunk = 0, rule_operands = 0;
   Tally n;
-  long boxes_checked = 0, fold_slack_used = 0;
-  constexpr int kSeeds = 300, kPoints = 20;
+  long total = 0, boxes_checked = 0, fold_misses = 0, variants = 0;
+  constexpr int kSeeds = 300, kPoints = 8;
   for (std::uint32_t seed = 1; seed <= kSeeds; ++seed) {
-    const ir::Module before = ir::test::random_module(seed, {.size = 30, .rule_constant_percent = 35});
-    ir::Module after_m = before;
-    run_pipeline(after_m, {});
-    shrunk += after_m.scenes[0].instrs.size() < before.scenes[0].instrs.size();
-    rule_operands += rule_constant_operands(before.scenes[0]);
-    const auto params = ir::default_params(before);
-    const ir::Function &fb = before.scenes[0], &fa = after_m.scenes[0];
-    ir::PointEvaluator<double> f(fb), g(fa);
-    const auto context = [&] {
-      return "seed " + std::to_string(seed) + "\nbefore:\n" + ir::print_module(before) + "after:\n" +
-             ir::print_module(after_m);
-    };
-    for (int k = 0; k < kPoints; ++k) {
-      const double x = u(rng), y = u(rng), z = u(rng), t = u(rng);
-      const auto a = f.eval(x, y, z, t, params), b = g.eval(x, y, z, t, params);
-      const bool may_refine = refinable(f);
-      ASSERT_TRUE(compare(a.field, b.field, may_refine, n) && compare(a.material, b.material, may_refine, n))
-          << "at " << x << "," << y << "," << z << "," << t << ": field " << a.field << " -> " << b.field
-          << ", material " << a.material << " -> " << b.material << "\n" << context();
-    }
-    // Enclosures before and after the passes hold the long double point
-    // values of the original (and of the result) over random boxes.
-    ir::BoxEvaluator<double> fbox(fb), gbox(fa);
-    ir::PointEvaluator<long double> fl(fb), gl(fa);
-    for (int k = 0; k < 4; ++k) {
-      double lo[4], hi[4];
-      const double w = std::pow(10.0, -3.0 * unit(rng)) * 6;
-      for (int c = 0; c < 4; ++c) {
-        lo[c] = -3 + unit(rng) * (6 - w);
-        hi[c] = lo[c] + w;
+    const ir::Module base = ir::test::random_module(seed, {.size = 30, .rule_constant_percent = 35});
+    rule_operands += rule_constant_operands(base.scenes[0]);
+    for (const ir::ValueId field : computed_numbers(base.scenes[0])) {
+      ir::Module before = base;
+      before.scenes[0].field = field;
+      ir::Module after_m = before;
+      run_pipeline(after_m, {});
+      ++variants;
+      shrunk += after_m.scenes[0].instrs.size() < before.scenes[0].instrs.size();
+      const auto params = ir::default_params(before);
+      const ir::Function &fb = before.scenes[0], &fa = after_m.scenes[0];
+      ir::PointEvaluator<double> f(fb), g(fa);
+      const auto context = [&] {
+        return "seed " + std::to_string(seed) + " field %" + std::to_string(field) + "\nbefore:\n" +
+               ir::print_module(before) + "after:\n" + ir::print_module(after_m);
+      };
+      for (int k = 0; k < kPoints; ++k) {
+        const double x = u(rng), y = u(rng), z = u(rng), t = u(rng);
+        const auto a = f.eval(x, y, z, t, params), b = g.eval(x, y, z, t, params);
+        const bool may_refine = refinable(f);
+        total += 2;
+        ASSERT_TRUE(compare(a.field, b.field, may_refine, n) && compare(a.material, b.material, may_refine, n))
+            << "at " << x << "," << y << "," << z << "," << t << ": field " << a.field << " -> " << b.field
+            << ", material " << a.material << " -> " << b.material << "\n" << context();
       }
-      const I bx = I::of(lo[0], hi[0]), by = I::of(lo[1], hi[1]), bz = I::of(lo[2], hi[2]), bt = I::of(lo[3], hi[3]);
-      const I rb = fbox.eval(bx, by, bz, bt, params), ra = gbox.eval(bx, by, bz, bt, params);
-      for (int s = 0; s < 6; ++s) {
-        long double p[4];
-        for (int c = 0; c < 4; ++c) p[c] = s < 2 ? (s == 0 ? lo[c] : hi[c]) : lo[c] + unit(rng) * (hi[c] - lo[c]);
-        const long double vb = fl.eval(p[0], p[1], p[2], p[3], params).field;
-        const long double va = gl.eval(p[0], p[1], p[2], p[3], params).field;
-        const bool real_b = finite_steps(fl), real_a = finite_steps(gl);
-        if (!real_b && !real_a) continue;
-        ++boxes_checked;
-        fold_slack_used += real_b && !holds(ra, vb);
-        ASSERT_TRUE(!real_b || (holds(rb, vb) && holds(ra, vb, kFoldSlack)))
-            << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
-            << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value before "
-            << static_cast<double>(vb) << "; enclosure before [" << rb.lo << ", " << rb.hi << "], after [" << ra.lo
-            << ", " << ra.hi << "]\n" << context();
-        ASSERT_TRUE(!real_a || holds(ra, va))
-            << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
-            << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value after "
-            << static_cast<double>(va) << "; enclosure after [" << ra.lo << ", " << ra.hi << "]\n" << context();
+      // Enclosures before and after the passes hold the long double point
+      // values of the original (and of the result) over random boxes.
+      ir::BoxEvaluator<double> fbox(fb), gbox(fa);
+      ir::PointEvaluator<long double> fl(fb), gl(fa);
+      for (int k = 0; k < 2; ++k) {
+        double lo[4], hi[4];
+        const double w = std::pow(10.0, -3.0 * unit(rng)) * 6;
+        for (int c = 0; c < 4; ++c) {
+          lo[c] = -3 + unit(rng) * (6 - w);
+          hi[c] = lo[c] + w;
+        }
+        const I bx = I::of(lo[0], hi[0]), by = I::of(lo[1], hi[1]), bz = I::of(lo[2], hi[2]),
+                bt = I::of(lo[3], hi[3]);
+        const I rb = fbox.eval(bx, by, bz, bt, params), ra = gbox.eval(bx, by, bz, bt, params);
+        for (int s = 0; s < 4; ++s) {
+          long double p[4];
+          for (int c = 0; c < 4; ++c) p[c] = s < 2 ? (s == 0 ? lo[c] : hi[c]) : lo[c] + unit(rng) * (hi[c] - lo[c]);
+          const long double vb = fl.eval(p[0], p[1], p[2], p[3], params).field;
+          const long double va = gl.eval(p[0], p[1], p[2], p[3], params).field;
+          const bool real_b = finite_steps(fl), real_a = finite_steps(gl);
+          if (!real_b && !real_a) continue;
+          ++boxes_checked;
+          const double vd = f.eval(static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]),
+                                   static_cast<double>(p[3]), params).field;
+          fold_misses += real_b && !holds(ra, vb);
+          ASSERT_TRUE(!real_b || (holds(rb, vb) && holds(ra, vd, kMergeSlack)))
+              << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
+              << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value before "
+              << static_cast<double>(vb) << " (double " << vd << "); enclosure before [" << rb.lo << ", " << rb.hi
+              << "], after [" << ra.lo << ", " << ra.hi << "]\n" << context();
+          ASSERT_TRUE(!real_a || holds(ra, va))
+              << "box " << k << " point " << static_cast<double>(p[0]) << "," << static_cast<double>(p[1]) << ","
+              << static_cast<double>(p[2]) << "," << static_cast<double>(p[3]) << ": value after "
+              << static_cast<double>(va) << "; enclosure after [" << ra.lo << ", " << ra.hi << "]\n" << context();
+        }
       }
     }
   }
-  const long total = 2L * kSeeds * kPoints;
-  std::printf("pipeline on %d DAGs: %d rule-constant operands; of %ld comparisons %ld informative, %ld undefined, "
-              "%ld refined; %ld box samples, %ld held by the original's enclosure only (folded constants)\n",
-              kSeeds, rule_operands, total, n.informative, n.undefined, n.refined, boxes_checked, fold_slack_used);
+  std::printf("pipeline on %d DAGs (%ld fields): %d rule-constant operands; of %ld comparisons %ld informative, "
+              "%ld undefined, %ld refined; %ld box samples, %ld where the result's enclosure misses the original's "
+              "long double value (folded constants)\n",
+              kSeeds, variants, rule_operands, total, n.informative, n.undefined, n.refined, boxes_checked,
+              fold_misses);
   EXPECT_EQ(n.informative + n.undefined + n.refined, total);
   EXPECT_GE(n.informative, total * 85 / 100);
   EXPECT_LE(n.refined, total * 2 / 100);
   EXPECT_GE(rule_operands, 2 * kSeeds);
-  EXPECT_GT(shrunk, 250);
+  EXPECT_GE(variants, 15 * kSeeds);
+  EXPECT_GT(shrunk, variants * 8 / 10);
 }
 
 TEST(Pipeline, DumpsAfterEachPassAndVerifies) {

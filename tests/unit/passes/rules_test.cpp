@@ -100,6 +100,9 @@ void check_row(const Row& row) {
   check_boxes(before.scenes[0], after.scenes[0], params, what);
 }
 
+// Rows are named by their index in the table (the failure prints the row).
+std::string row_name(const ::testing::TestParamInfo<Row>& info) { return "row" + std::to_string(info.index); }
+
 class SimplifyRule : public ::testing::TestWithParam<Row> {};
 TEST_P(SimplifyRule, RewritesAndKeepsValues) { check_row(GetParam()); }
 
@@ -195,7 +198,7 @@ const Row kSimplifyRows[] = {
     {simplify, XY "  %2 = lt %0, %1\n  %3 = not %2\n  %4 = select %3, %0, %1\n  field %4\n", "select %2, %1, %0"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Rows, SimplifyRule, ::testing::ValuesIn(kSimplifyRows));
+INSTANTIATE_TEST_SUITE_P(Rows, SimplifyRule, ::testing::ValuesIn(kSimplifyRows), row_name);
 
 class ConstFoldRule : public ::testing::TestWithParam<Row> {};
 TEST_P(ConstFoldRule, FoldsAndKeepsValues) { check_row(GetParam()); }
@@ -246,7 +249,7 @@ const Row kConstFoldRows[] = {
     {const_fold, KK("1", "2") "  %3 = bconst 0\n  %4 = not %3\n  %5 = select %4, %0, %2\n  field %5\n", "x"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Rows, ConstFoldRule, ::testing::ValuesIn(kConstFoldRows));
+INSTANTIATE_TEST_SUITE_P(Rows, ConstFoldRule, ::testing::ValuesIn(kConstFoldRows), row_name);
 
 // The rows above cover every op simplify rewrites; a rule added for a new op
 // needs a row (ir/Ops.def lists them).
