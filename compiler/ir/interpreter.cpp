@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "compiler/ir/scalar_ops.hpp"
 #include "compiler/support/internal_error.hpp"
@@ -225,6 +226,19 @@ Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
 
 // ---- boxes ----
 
+namespace {
+// A double (constant or param) as a T interval that holds it: float boxes
+// round outward, never to nearest.
+template <class T> ia::Interval<T> enclose(double v) {
+  if constexpr (std::is_same_v<T, double>) {
+    return ia::Interval<T>::point(v);
+  } else {
+    if (std::isinf(v)) return ia::Interval<T>::point(static_cast<T>(v));  // beyond max, as points are
+    return ia::Interval<T>::of(ia::float_down(v), ia::float_up(v));
+  }
+}
+}  // namespace
+
 template <class T>
 BoxEvaluator<T>::BoxEvaluator(const Function& fn)
     : tape_(compile_tape(fn)), num_(tape_.steps.size(), I::entire()), bool_(tape_.steps.size()) {}
@@ -242,12 +256,12 @@ typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<
     I r = I::empty();
     ia::Tri rb = ia::Tri::False;
     switch (s.op) {
-      case Op::Const: r = I::point(static_cast<T>(s.imm)); break;
+      case Op::Const: r = enclose<T>(s.imm); break;
       case Op::X: r = x; break;
       case Op::Y: r = y; break;
       case Op::Z: r = z; break;
       case Op::T: r = t; break;
-      case Op::Param: r = I::point(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
+      case Op::Param: r = enclose<T>(params[static_cast<std::size_t>(s.iimm)]); break;
       case Op::Add: r = ia::add(a, b); break;
       case Op::Sub: r = ia::sub(a, b); break;
       case Op::Mul: r = ia::mul(a, b); break;

@@ -228,8 +228,15 @@ TYPED_TEST(Evaluators, GradientMatchesCentralDifferences) {
 
 // ---- boxes: the interval result encloses every point value in the box ----
 
+// Points are evaluated wider than the box (long double for double boxes,
+// double for float boxes), nearer the real value than T itself.
+template <class T> struct Wider;
+template <> struct Wider<double> { using type = long double; };
+template <> struct Wider<float> { using type = double; };
+
 TYPED_TEST(Evaluators, BoxEnclosesSampledPoints) {
   using T = TypeParam;
+  using W = typename Wider<T>::type;
   using I = ia::Interval<T>;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-3, 3), w(0, 1.5), s(0, 1);
@@ -239,7 +246,7 @@ TYPED_TEST(Evaluators, BoxEnclosesSampledPoints) {
     const Function& fn = m.scenes[0];
     const auto params = default_params(m);
     BoxEvaluator<T> box(fn);
-    PointEvaluator<T> pt(fn);
+    PointEvaluator<W> pt(fn);
     for (int b = 0; b < 8; ++b) {
       T lo[3], hi[3];
       for (int a = 0; a < 3; ++a) {
@@ -254,16 +261,16 @@ TYPED_TEST(Evaluators, BoxEnclosesSampledPoints) {
         for (int a = 0; a < 3; ++a)
           p[a] = k == 0 ? lo[a] : k == 1 ? hi[a] : static_cast<T>(lo[a] + static_cast<T>(s(rng)) * (hi[a] - lo[a]));
         for (int a = 0; a < 3; ++a) p[a] = std::fmin(std::fmax(p[a], lo[a]), hi[a]);
-        const T v = pt.eval(p[0], p[1], p[2], t, params).field;
+        const W v = pt.eval(static_cast<W>(p[0]), static_cast<W>(p[1]), static_cast<W>(p[2]), static_cast<W>(t),
+                            params).field;
         // The claim is about real arithmetic: no claim where some step left the
         // reals (NaN outside a domain; inf from x/0, log(0) or overflow).
         bool real = true;
-        for (T e : pt.values()) real &= std::isfinite(e);
+        for (W e : pt.values()) real &= std::isfinite(e);
         if (!real) continue;
         ++checked;
-        const T mx = std::numeric_limits<T>::max();
-        const bool ok = out.contains(v) || (std::isinf(v) && (v > 0 ? out.hi >= mx : out.lo <= -mx));
-        ASSERT_TRUE(ok) << "seed " << seed << ": value " << v << " at (" << p[0] << ", " << p[1] << ", "
+        const bool ok = !out.is_empty() && static_cast<W>(out.lo) <= v && v <= static_cast<W>(out.hi);
+        ASSERT_TRUE(ok) << "seed " << seed << ": value " << static_cast<double>(v) << " at (" << p[0] << ", " << p[1] << ", "
                         << p[2] << ") outside [" << out.lo << ", " << out.hi << "]\n"
                         << print_module(m);
       }
