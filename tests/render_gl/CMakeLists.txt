@@ -19,3 +19,8 @@ add_executable(render_gl_cli_test cli_gl_test.cpp ${csgc_dir}/render_options.cpp
 target_link_libraries(render_gl_cli_test PRIVATE csg_driver csg_render_glsl csg_render_reference csg_image
                       CLI11::CLI11 GTest::gtest_main csg_defaults)
 gtest_discover_tests(render_gl_cli_test PROPERTIES LABELS render_gl)
+
+# isin icos iexp ilog of the prelude in a real shader against long double.
+add_executable(render_gl_transcendental_test transcendental_gl_test.cpp)
+target_link_libraries(render_gl_transcendental_test PRIVATE csg_gl_osmesa csg_backend_glsl GTest::gtest_main csg_defaults)
+gtest_discover_tests(render_gl_transcendental_test PROPERTIES LABELS render_gl)

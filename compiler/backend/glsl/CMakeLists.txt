@@ -7,6 +7,7 @@ csg_embed_files(csg_glsl_prelude_files NAMESPACE csg_glsl_prelude BASE ${CMAKE_C
   FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_core.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/point.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_transcendental.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_elementary.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_misc.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_ray.glsl

@@ -1,26 +1,38 @@
-// Elementary functions over intervals. GLSL promises (GL 4.5 / VK-GL-CTS):
-// exp (3 + 2|x|) ulp, log 3 ulp (absolute 2^-21 on [0.5, 2]), sin/cos
-// absolute 2^-11 on [-pi, pi]; each is doubled for a binade edge. Known
-// ranges are applied after widening: they keep signs right.
+// Elementary functions over intervals. exp, log, sin and cos take the point
+// enclosures of ia_transcendental.glsl (a few ulps, proven in
+// docs/glsl-backend.md); outside their ranges, and for the rest, the GLSL
+// built-ins with what GL 4.5 / VK-GL-CTS promise: exp (3 + 2|x|) ulp, log
+// 3 ulp (absolute 2^-21 on [0.5, 2]); each is doubled for a binade edge.
+// Known ranges are applied after widening: they keep signs right.
 
-//@ fn iexp requires ia_step
+//@ fn iexp requires ia_step ia_exp_point
 int ia_exp_steps(float x) { return 2 * (3 + 2 * int(ceil(min(abs(x), 200.0)))) + 1; }
+float ia_exp_bound(float v, bool up) {
+  vec2 r;
+  if (ia_exp_point(v, r)) return up ? r.y : r.x;
+  return up ? ia_up(exp(v), ia_exp_steps(v)) : ia_dn(exp(v), ia_exp_steps(v));
+}
 vec2 iexp(vec2 x) {
   if (ia_empty(x)) return x;
-  float lo = max(ia_dn(exp(x.x), ia_exp_steps(x.x)), 0.0);
-  float hi = ia_up(exp(x.y), ia_exp_steps(x.y));
+  float lo = max(ia_exp_bound(x.x, false), 0.0);
+  float hi = ia_exp_bound(x.y, true);
   if (x.x >= 0.0) lo = max(lo, 1.0);
   if (x.y <= 0.0) hi = min(hi, 1.0);
   return vec2(lo, hi);
 }
 
-//@ fn ilog requires ia_step
-// Set-based: points x <= 0 are dropped.
+//@ fn ilog requires ia_step ia_log_point
+// Set-based: points x <= 0 are dropped. Below FLT_MIN (denormals) the built-in.
 float ia_log_err() { return IA_OUTWARD ? 4.76837158e-7 : 0.0; }  // 2^-21
+float ia_log_bound(float v, bool up) {
+  vec2 r;
+  if (ia_log_point(v, r)) return up ? r.y : r.x;
+  return up ? ia_up(log(v) + ia_log_err(), 6) : ia_dn(log(v) - ia_log_err(), 6);
+}
 vec2 ilog(vec2 x) {
   if (ia_empty(x) || x.y <= 0.0) return EMPTY;
-  float lo = x.x <= 0.0 ? -INF : ia_dn(log(x.x) - ia_log_err(), 6);
-  float hi = ia_up(log(x.y) + ia_log_err(), 6);
+  float lo = x.x <= 0.0 ? -INF : ia_log_bound(x.x, false);
+  float hi = ia_log_bound(x.y, true);
   if (x.x >= 1.0) lo = max(lo, 0.0);
   if (x.y <= 1.0) hi = min(hi, 0.0);
   return vec2(lo, hi);
@@ -59,33 +71,20 @@ vec2 icbrt(vec2 x) {
   return vec2(ia_cbrt_dn(x.x), -ia_cbrt_dn(-x.y));
 }
 
-//@ fn ia_sincos requires ia_step
-// sin (phase 0) or cos (phase 1) at v with its absolute error bound e. The
-// spec's 2^-11 holds on [-pi, pi] only, so larger |v| is reduced by 2pi here;
-// the reduction error is below 2^-17 + |v| 2^-19 (float 2pi, k 2pi, the subtractions).
-float ia_sc_at(float v, int phase, out float e) {
-  float r = v;
-  e = 4.8828125e-4;  // 2^-11
-  if (abs(v) > 3.14159250) {
-    float k = floor(v * 0.159154937 + 0.5);
-    r = v - k * 6.28318548;
-    r -= r > 3.14159250 ? 6.28318548 : (r < -3.14159250 ? -6.28318548 : 0.0);
-    e += 7.62939453e-6 + abs(v) * 1.90734863e-6;
-  }
-  e = IA_OUTWARD ? e : 0.0;
-  return phase == 0 ? sin(r) : cos(r);
-}
-// Endpoint values plus every extremum k pi/2 (k from the outward-rounded
-// quarter-period indices x 2/pi) inside X; full range for wide or huge X.
+//@ fn ia_sincos requires ia_step ia_sc_reduce ia_sc_point
+// Endpoint values plus every extremum j pi/2 inside X: j from the endpoints'
+// reductions, k_a + 1 when x.x is surely past k_a pi/2 (r_a > its error), up
+// to k_b - 1 when x.y is surely before k_b pi/2. Full range for wide X or
+// beyond the reduction's |x| <= 12800.
 vec2 ia_sincos(vec2 x, int phase) {
   if (ia_empty(x)) return x;
-  if (!(x.y - x.x < 6.25) || !(max(-x.x, x.y) <= 65536.0)) return vec2(-1.0, 1.0);
-  float ea, eb;
-  float fa = ia_sc_at(x.x, phase, ea);
-  float fb = ia_sc_at(x.y, phase, eb);
-  float lo = ia_dn(min(fa - ea, fb - eb), 1), hi = ia_up(max(fa + ea, fb + eb), 1);
-  int k0 = int(ceil(ia_dn(x.x * 0.636619747, 4)));
-  int k1 = int(floor(ia_up(x.y * 0.636619747, 4)));
+  if (!(x.y - x.x < 6.25) || !(max(-x.x, x.y) <= 12800.0)) return vec2(-1.0, 1.0);
+  float ka, kb, ea, eb;
+  float ra = ia_sc_reduce(x.x, ka, ea), rb = ia_sc_reduce(x.y, kb, eb);
+  vec2 fa = ia_sc_point(ka, ra, ea, phase), fb = ia_sc_point(kb, rb, eb, phase);
+  float lo = min(fa.x, fb.x), hi = max(fa.y, fb.y);
+  int k0 = int(ka) + (ra > ea ? 1 : 0);
+  int k1 = int(kb) - (rb < -eb ? 1 : 0);
   int kmax = (1 - phase) & 3, kmin = (3 - phase) & 3;  // sin peaks at k = 1 mod 4, cos at 0
   if (k1 >= k0 + ((kmax - k0) & 3)) hi = 1.0;
   if (k1 >= k0 + ((kmin - k0) & 3)) lo = -1.0;
