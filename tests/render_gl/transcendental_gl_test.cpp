@@ -147,6 +147,7 @@ Tightness Transcendental::sin_t{"sin"}, Transcendental::cos_t{"cos"}, Transcende
     Transcendental::log_t{"log"};
 
 TEST_F(Transcendental, EnclosuresHoldAndAreAFewUlpsWide) {
+  ASSERT_NE(ctx, nullptr);
   for (float sign : {1.0f, -1.0f}) {
     // Around j pi/4 (sin/cos reduction boundaries and zeros), up to the 12800 limit.
     run(0, 0, 0, 0.785398163f, sign, 128, 64);
