@@ -83,7 +83,8 @@ def fac(n):
     return mpf(math.factorial(n))
 
 
-SIN = [coef(mpf(1) / fac(9) * s) for s in [1]] + [coef(-mpf(1) / fac(7))] + [coef(mpf(1) / fac(5))] + [coef(-mpf(1) / fac(3))]
+# Coefficients highest power first, as the shader's Horner nests them.
+SIN = [coef(mpf(1) / fac(9)), coef(-mpf(1) / fac(7)), coef(mpf(1) / fac(5)), coef(-mpf(1) / fac(3))]
 COS = [coef(-mpf(1) / fac(10)), coef(mpf(1) / fac(8)), coef(-mpf(1) / fac(6)), coef(mpf(1) / fac(4)), coef(mpf(-1) / 2)]
 EXP = [coef(mpf(1) / fac(n)) for n in range(7, 1, -1)]
 LOG = [coef(mpf(1) / n) for n in (9, 7, 5, 3)]
