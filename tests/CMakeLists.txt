@@ -8,6 +8,7 @@ add_subdirectory(examples)
 add_subdirectory(render)
 add_subdirectory(render_gl)
 add_subdirectory(conformance)
+add_subdirectory(glsl_ia)
 add_subdirectory(fuzz)
 
 # Every malformed input gets a located error in under a second (3 s under

@@ -9,7 +9,20 @@
 #define EMPTY vec2(INF, -INF)
 #define ENTIRE vec2(-INF, INF)
 #define IA_BIG intBitsToFloat(0x7e800000)
+#define IA_FLT_MIN intBitsToFloat(0x00800000)
 bool ia_empty(vec2 a) { return !(a.x <= a.y); }
+// Denormal bounds widened outward into the flush-to-zero set (lo: 0 or
+// -FLT_MIN, hi: FLT_MIN or -0). llvmpipe and many GPUs read a denormal
+// operand as 0, which moves such a bound inward by up to FLT_MIN: in a sum
+// with FLT_MIN, a product with 2^100, a comparison, min, floor or sign.
+// Every op applies this to its operands first; steps never make denormals.
+vec2 ia_ftz(vec2 a) {
+  ivec2 b = floatBitsToInt(a);
+  ivec2 m = b & 0x7fffffff;
+  if (m.x != 0 && m.x < 0x00800000) a.x = b.x < 0 ? -IA_FLT_MIN : 0.0;
+  if (m.y != 0 && m.y < 0x00800000) a.y = b.y < 0 ? -0.0 : IA_FLT_MIN;
+  return a;
+}
 
 //@ fn ia_step requires base
 // Monotone integer key: consecutive floats have consecutive keys; both zeros
@@ -38,13 +51,19 @@ float ia_sum_dn(float r, float a, float b) { return a == -b ? 0.0 : ia_dn(r, 2);
 float ia_sum_up(float r, float a, float b) { return a == -b ? 0.0 : ia_up(r, 2); }
 
 //@ fn ihull requires base
-vec2 ihull(vec2 a, vec2 b) { return vec2(min(a.x, b.x), max(a.y, b.y)); }
+vec2 ihull(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
+  return vec2(min(a.x, b.x), max(a.y, b.y));
+}
 
 //@ fn ineg requires base
 vec2 ineg(vec2 a) { return ia_empty(a) ? a : vec2(-a.y, -a.x); }
 
 //@ fn iadd requires ia_step
 vec2 iadd(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return EMPTY;
   precise float lo = a.x + b.x;
   precise float hi = a.y + b.y;
@@ -53,6 +72,8 @@ vec2 iadd(vec2 a, vec2 b) {
 
 //@ fn isub requires ia_step
 vec2 isub(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return EMPTY;
   precise float lo = a.x - b.y;
   precise float hi = a.y - b.x;
@@ -63,6 +84,8 @@ vec2 isub(vec2 a, vec2 b) {
 // Corner products with 0 * inf = 0 (IEEE 1788); sign-definite operands give a
 // sign-definite product, so 0 bounds stay tight.
 vec2 imul(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return EMPTY;
   precise vec4 p = vec4(a.x * b.x, a.x * b.y, a.y * b.x, a.y * b.y);
   p = mix(p, vec4(0.0), isnan(p));
@@ -80,6 +103,8 @@ vec2 imul(vec2 a, vec2 b) {
 // |b| in [2^-126, 2^126]: 5 steps; a divisor beyond 2^126 is clamped there and
 // the result hulled with 0 (x / y lies between x / 2^126 and 0 out there).
 vec2 idiv(vec2 x, vec2 y) {
+  x = ia_ftz(x);
+  y = ia_ftz(y);
   if (ia_empty(x) || ia_empty(y) || (y.x == 0.0 && y.y == 0.0)) return EMPTY;
   vec2 yc = clamp(y, -IA_BIG, IA_BIG);
   bool big = yc != y;
@@ -117,6 +142,7 @@ vec2 irecip(vec2 x) { return idiv(vec2(1.0), x); }
 
 //@ fn isqr requires ia_step
 vec2 isqr(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   float m = x.x >= 0.0 ? x.x : (x.y <= 0.0 ? -x.y : 0.0);
   float M = max(-x.x, x.y);
@@ -129,6 +155,7 @@ vec2 isqr(vec2 x) {
 // GLSL sqrt is 1 / inversesqrt (2 ulp, then / at 2.5 ulp): under 9 ulps of
 // the result, doubled for a binade edge. sqrt(0) is taken as exactly 0.
 vec2 isqrt(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x) || x.y < 0.0) return EMPTY;
   float l = max(x.x, 0.0);
   float lo = l == 0.0 ? 0.0 : max(ia_dn(sqrt(l), 20), 0.0);
@@ -158,6 +185,7 @@ float ia_pow_chain(float x, int n, bool up) {
 }
 // n >= 0; the backend writes a negative power as the reciprocal of this one.
 vec2 ipown(vec2 x, int m) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   if (m == 0) return vec2(1.0);
   if (m == 1) return x;

@@ -6,6 +6,7 @@
 //@ fn iexp requires ia_step
 int ia_exp_steps(float x) { return 2 * (3 + 2 * int(ceil(min(abs(x), 200.0)))) + 1; }
 vec2 iexp(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   float lo = max(ia_dn(exp(x.x), ia_exp_steps(x.x)), 0.0);
   float hi = ia_up(exp(x.y), ia_exp_steps(x.y));
@@ -18,6 +19,7 @@ vec2 iexp(vec2 x) {
 // Set-based: points x <= 0 are dropped.
 float ia_log_err() { return IA_OUTWARD ? 4.76837158e-7 : 0.0; }  // 2^-21
 vec2 ilog(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x) || x.y <= 0.0) return EMPTY;
   float lo = x.x <= 0.0 ? -INF : ia_dn(log(x.x) - ia_log_err(), 6);
   float hi = ia_up(log(x.y) + ia_log_err(), 6);
@@ -30,6 +32,8 @@ vec2 ilog(vec2 x) {
 // x^y = exp(y log x) on x > 0 (and x = 0 with y > 0): y log x is bilinear, so
 // the interval product of Y and log X is its exact range over the box.
 vec2 ipow(vec2 x, vec2 y) {
+  x = ia_ftz(x);
+  y = ia_ftz(y);
   if (ia_empty(x) || ia_empty(y) || x.y < 0.0) return EMPTY;
   if (x.y == 0.0) return y.y > 0.0 ? vec2(0.0) : EMPTY;
   return iexp(imul(y, ilog(x)));
@@ -54,6 +58,7 @@ float ia_cbrt_dn(float v) {
   return v > 0.0 ? 0.0 : min(v, -1.0);
 }
 vec2 icbrt(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   if (!IA_OUTWARD) return vec2(pcbrt(x.x), pcbrt(x.y));
   return vec2(ia_cbrt_dn(x.x), -ia_cbrt_dn(-x.y));
@@ -95,10 +100,10 @@ vec2 ia_sincos(vec2 x, int phase) {
 }
 
 //@ fn isin requires ia_sincos
-vec2 isin(vec2 x) { return ia_sincos(x, 0); }
+vec2 isin(vec2 x) { return ia_sincos(ia_ftz(x), 0); }
 
 //@ fn icos requires ia_sincos
-vec2 icos(vec2 x) { return ia_sincos(x, 1); }
+vec2 icos(vec2 x) { return ia_sincos(ia_ftz(x), 1); }
 
 //@ fn itan requires isin icos idiv
 // tan = sin / cos pointwise, so the quotient of the enclosures encloses it
@@ -114,6 +119,8 @@ float ia_at2(float y, float x, bool up) {
   return up ? ia_up(r + e, 1) : ia_dn(r - e, 1);
 }
 vec2 iatan2(vec2 y, vec2 x) {
+  y = ia_ftz(y);
+  x = ia_ftz(x);
   if (ia_empty(x) || ia_empty(y)) return EMPTY;
   const float ph = 3.14159274, pl = 3.14159250;  // floats around pi
   vec2 full = vec2(-ph, ph);

@@ -3,26 +3,28 @@
 
 //@ fn iabs requires base
 vec2 iabs(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   return vec2(x.x >= 0.0 ? x.x : (x.y <= 0.0 ? -x.y : 0.0), max(-x.x, x.y));
 }
 
 //@ fn isign requires base
-vec2 isign(vec2 x) { return ia_empty(x) ? x : sign(x); }
+vec2 isign(vec2 x) { return ia_empty(x) ? x : sign(ia_ftz(x)); }
 
 //@ fn imin requires base
-vec2 imin(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : min(a, b); }
+vec2 imin(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : min(ia_ftz(a), ia_ftz(b)); }
 
 //@ fn imax requires base
-vec2 imax(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : max(a, b); }
+vec2 imax(vec2 a, vec2 b) { return ia_empty(a) || ia_empty(b) ? EMPTY : max(ia_ftz(a), ia_ftz(b)); }
 
 //@ fn ifloor requires base
-vec2 ifloor(vec2 x) { return ia_empty(x) ? x : floor(x); }
+vec2 ifloor(vec2 x) { return ia_empty(x) ? x : floor(ia_ftz(x)); }
 
 //@ fn ifract requires ia_step
 // x - floor(x) within one integer cell; GLSL's - is not correctly rounded,
 // so both bounds step outward (clamped to [0, 1]). An integer inside: [0, 1].
 vec2 ifract(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   if (isinf(x.x) || isinf(x.y)) return vec2(0.0, 1.0);
   float f = floor(x.x);
@@ -36,6 +38,8 @@ vec2 ifract(vec2 x) {
 // GLSL mod(x, y) = x - y floor(x / y): X - Y q when floor(X / Y) is one
 // integer q, intersected with the range bound [min(y,0), max(y,0)].
 vec2 imod(vec2 x, vec2 y) {
+  x = ia_ftz(x);
+  y = ia_ftz(y);
   if (ia_empty(x) || ia_empty(y) || (y.x == 0.0 && y.y == 0.0)) return EMPTY;
   vec2 range = vec2(min(y.x, 0.0), max(y.y, 0.0));
   vec2 q = floor(idiv(x, y));
@@ -47,12 +51,16 @@ vec2 imod(vec2 x, vec2 y) {
 
 //@ fn ilt requires base
 int ilt(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return 2;
   return a.y < b.x ? 1 : (a.x >= b.y ? 0 : 2);
 }
 
 //@ fn ile requires base
 int ile(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return 2;
   return a.y <= b.x ? 1 : (a.x > b.y ? 0 : 2);
 }
@@ -65,6 +73,8 @@ int ige(vec2 a, vec2 b) { return ile(b, a); }
 
 //@ fn ieq requires base
 int ieq(vec2 a, vec2 b) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
   if (ia_empty(a) || ia_empty(b)) return 2;
   if (a.x == a.y && b.x == b.y && a.x == b.x) return 1;
   return (a.y < b.x || b.y < a.x) ? 0 : 2;
@@ -82,6 +92,12 @@ int tand(int a, int b) { return (a == 0 || b == 0) ? 0 : ((a == 1 && b == 1) ? 1
 //@ fn tor
 int tor(int a, int b) { return (a == 1 || b == 1) ? 1 : ((a == 0 && b == 0) ? 0 : 2); }
 
-//@ fn iselect
+//@ fn iselect requires base
 // Unknown: the hull of both branches (empty is (+inf, -inf), so no special case).
-vec2 iselect(int c, vec2 a, vec2 b) { return c == 1 ? a : (c == 0 ? b : vec2(min(a.x, b.x), max(a.y, b.y))); }
+vec2 iselect(int c, vec2 a, vec2 b) {
+  if (c == 1) return a;
+  if (c == 0) return b;
+  a = ia_ftz(a);
+  b = ia_ftz(b);
+  return vec2(min(a.x, b.x), max(a.y, b.y));
+}
