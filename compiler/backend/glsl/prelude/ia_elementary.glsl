@@ -50,11 +50,12 @@ float ia_cube_up(float c) {
 }
 float ia_cbrt_dn(float v) {
   if (v == 0.0 || isinf(v)) return v;
-  float c = ia_dn(pcbrt(v), 4);
-  for (int i = 0; i < 3; i++) {
-    if (ia_cube_up(c) <= v) return c;
-    c = ia_dn(c, 64 << (4 * i));
-  }
+  float c = ia_dn(pcbrt(v), 4);  // three tries, unrolled: no loop (see cast_ray)
+  if (ia_cube_up(c) <= v) return c;
+  c = ia_dn(c, 64);
+  if (ia_cube_up(c) <= v) return c;
+  c = ia_dn(c, 1024);
+  if (ia_cube_up(c) <= v) return c;
   return v > 0.0 ? 0.0 : min(v, -1.0);
 }
 vec2 icbrt(vec2 x) {

@@ -58,6 +58,11 @@ float seg_end(float t0, float t1, uint k, int depth) {
 // Depth-first, near half first; the path is k at `depth` (down: k*2, far
 // sibling: k+1, back up: k/2 while odd). A segment is dropped only when F
 // certainly excludes 0 (or is empty); a NaN bound keeps it.
+// The loop is the only one per step, and a miss returns from inside it: the
+// code after it runs only for the cap, u_max_steps, or for a driver's own
+// loop limit, which ends a loop early as if its condition had failed
+// (llvmpipe allows 65535 iterations of all loops together, per fragment
+// group). Either way a conservative hit, never a silent miss.
 Hit cast_ray(vec3 o, vec3 d, float tmin, float eps) {
   Hit h = Hit(false, INF, 0);
   float t0, t1;
@@ -65,14 +70,8 @@ Hit cast_ray(vec3 o, vec3 d, float tmin, float eps) {
   uint k = 0u;
   int depth = 0;
   int steps = 0;
-  while (true) {
+  while (steps < u_max_steps) {
     float a = seg_end(t0, t1, k, depth), b = seg_end(t0, t1, k + 1u, depth);
-    if (steps >= u_max_steps) {
-      h.hit = true;
-      h.t = 0.5 * (a + b);
-      h.steps = -steps;
-      return h;
-    }
     steps++;
     vec2 T = vec2(min(a, b), max(a, b));
     vec2 F = F_interval(ray_axis(o.x, d.x, T), ray_axis(o.y, d.y, T), ray_axis(o.z, d.z, T));
@@ -88,13 +87,17 @@ Hit cast_ray(vec3 o, vec3 d, float tmin, float eps) {
       depth++;
       continue;
     }
-    while ((k & 1u) == 1u) {
-      k >>= 1;
-      depth--;
+    int up = findLSB(~k);  // the trailing ones of k: levels done, no inner loop
+    k >>= uint(up);
+    depth -= up;
+    if (depth == 0) {
+      h.steps = steps;
+      return h;
     }
-    if (depth == 0) break;
     k += 1u;
   }
-  h.steps = steps;
+  h.hit = true;
+  h.t = 0.5 * (seg_end(t0, t1, k, depth) + seg_end(t0, t1, k + 1u, depth));
+  h.steps = -max(steps, 1);
   return h;
 }
