@@ -13,6 +13,7 @@ float ia_exp_bound(float v, bool up) {
   return up ? ia_up(exp(v), ia_exp_steps(v)) : ia_dn(exp(v), ia_exp_steps(v));
 }
 vec2 iexp(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   float lo = max(ia_exp_bound(x.x, false), 0.0);
   float hi = ia_exp_bound(x.y, true);
@@ -30,6 +31,7 @@ float ia_log_bound(float v, bool up) {
   return up ? ia_up(log(v) + ia_log_err(), 6) : ia_dn(log(v) - ia_log_err(), 6);
 }
 vec2 ilog(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x) || x.y <= 0.0) return EMPTY;
   float lo = x.x <= 0.0 ? -INF : ia_log_bound(x.x, false);
   float hi = ia_log_bound(x.y, true);
@@ -42,6 +44,8 @@ vec2 ilog(vec2 x) {
 // x^y = exp(y log x) on x > 0 (and x = 0 with y > 0): y log x is bilinear, so
 // the interval product of Y and log X is its exact range over the box.
 vec2 ipow(vec2 x, vec2 y) {
+  x = ia_ftz(x);
+  y = ia_ftz(y);
   if (ia_empty(x) || ia_empty(y) || x.y < 0.0) return EMPTY;
   if (x.y == 0.0) return y.y > 0.0 ? vec2(0.0) : EMPTY;
   return iexp(imul(y, ilog(x)));
@@ -58,14 +62,16 @@ float ia_cube_up(float c) {
 }
 float ia_cbrt_dn(float v) {
   if (v == 0.0 || isinf(v)) return v;
-  float c = ia_dn(pcbrt(v), 4);
-  for (int i = 0; i < 3; i++) {
-    if (ia_cube_up(c) <= v) return c;
-    c = ia_dn(c, 64 << (4 * i));
-  }
+  float c = ia_dn(pcbrt(v), 4);  // three tries, unrolled: no loop (see cast_ray)
+  if (ia_cube_up(c) <= v) return c;
+  c = ia_dn(c, 64);
+  if (ia_cube_up(c) <= v) return c;
+  c = ia_dn(c, 1024);
+  if (ia_cube_up(c) <= v) return c;
   return v > 0.0 ? 0.0 : min(v, -1.0);
 }
 vec2 icbrt(vec2 x) {
+  x = ia_ftz(x);
   if (ia_empty(x)) return x;
   if (!IA_OUTWARD) return vec2(pcbrt(x.x), pcbrt(x.y));
   return vec2(ia_cbrt_dn(x.x), -ia_cbrt_dn(-x.y));
@@ -94,10 +100,10 @@ vec2 ia_sincos(vec2 x, int phase) {
 }
 
 //@ fn isin requires ia_sincos
-vec2 isin(vec2 x) { return ia_sincos(x, 0); }
+vec2 isin(vec2 x) { return ia_sincos(ia_ftz(x), 0); }
 
 //@ fn icos requires ia_sincos
-vec2 icos(vec2 x) { return ia_sincos(x, 1); }
+vec2 icos(vec2 x) { return ia_sincos(ia_ftz(x), 1); }
 
 //@ fn itan requires isin icos idiv
 // tan = sin / cos pointwise, so the quotient of the enclosures encloses it
@@ -113,6 +119,8 @@ float ia_at2(float y, float x, bool up) {
   return up ? ia_up(r + e, 1) : ia_dn(r - e, 1);
 }
 vec2 iatan2(vec2 y, vec2 x) {
+  y = ia_ftz(y);
+  x = ia_ftz(x);
   if (ia_empty(x) || ia_empty(y)) return EMPTY;
   const float ph = 3.14159274, pl = 3.14159250;  // floats around pi
   vec2 full = vec2(-ph, ph);
