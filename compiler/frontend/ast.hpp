@@ -39,9 +39,12 @@ struct Expr {
 };
 using ExprPtr = std::unique_ptr<Expr>;
 
+// A literal denotes a real number: value is the nearest double, [lo, hi]
+// the doubles around it (lo == hi == value when it is a double).
 struct NumberExpr : Expr {
-  double value;
-  NumberExpr(Span s, double v) : Expr(ExprKind::Number, s), value(v) {}
+  double value, lo, hi;
+  NumberExpr(Span s, double v) : Expr(ExprKind::Number, s), value(v), lo(v), hi(v) {}
+  NumberExpr(Span s, double v, double l, double h) : Expr(ExprKind::Number, s), value(v), lo(l), hi(h) {}
 };
 struct BoolExpr : Expr {
   bool value;

@@ -1,9 +1,32 @@
 #include "compiler/frontend/lexer.hpp"
 
+#include <cfenv>
+#include <cmath>
 #include <charconv>
+#include <cstdlib>
 #include <fmt/format.h>
+#include <string>
 
 namespace csg::fe {
+namespace {
+
+// The doubles just below and above the real number a decimal literal
+// denotes (equal when it is a double): strtod honours the rounding mode.
+struct DecimalBounds {
+  double lo, hi;
+};
+DecimalBounds decimal_bounds(std::string_view lit) {
+  const std::string text(lit);
+  const int saved = std::fegetround();
+  std::fesetround(FE_DOWNWARD);
+  const double lo = std::strtod(text.c_str(), nullptr);
+  std::fesetround(FE_UPWARD);
+  const double hi = std::strtod(text.c_str(), nullptr);
+  std::fesetround(saved);
+  return {lo, hi};
+}
+
+}  // namespace
 
 const char* token_kind_spelling(TokenKind kind) {
   switch (kind) {
@@ -226,7 +249,15 @@ class Lexer::Impl {
       diags_.error(DiagKind::MalformedNumber, span(b, i), fmt::format("malformed number '{}'", shorten(lit)));
       return;
     }
+    const DecimalBounds bounds = decimal_bounds(lit);
+    if (!std::isfinite(bounds.hi)) {  // between the largest double and the overflow threshold
+      diags_.error(DiagKind::NumberOutOfRange, span(b, i),
+                   fmt::format("number '{}' is too large for a double", shorten(lit)));
+      return;
+    }
     tokens_.back().number = v;
+    tokens_.back().number_lo = bounds.lo;
+    tokens_.back().number_hi = bounds.hi;
   }
 
   static std::string shorten(std::string_view s) {

@@ -561,7 +561,7 @@ class Parser {
     switch (t.kind) {
       case TokenKind::Number: {
         Token n = advance();
-        return P{std::make_unique<NumberExpr>(n.span, n.number), 1};
+        return P{std::make_unique<NumberExpr>(n.span, n.number, n.number_lo, n.number_hi), 1};
       }
       case TokenKind::KwTrue:
       case TokenKind::KwFalse: {

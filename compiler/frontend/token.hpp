@@ -24,7 +24,8 @@ struct Token {
   TokenKind kind = TokenKind::Eof;
   Span span;
   std::string_view text;  // the source bytes; for String, the contents without quotes
-  double number = 0.0;    // for Number
+  double number = 0.0;    // for Number: the nearest double
+  double number_lo = 0.0, number_hi = 0.0;  // for Number: the doubles around the real value
 };
 
 // The fixed spelling of a keyword or punctuation ("scene", "->"); a

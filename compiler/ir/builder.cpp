@@ -7,13 +7,17 @@
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::ir {
+Builder::Key Builder::key_of(const Instr& in) {
+  return {in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm),
+          std::bit_cast<std::uint64_t>(in.lo), std::bit_cast<std::uint64_t>(in.hi), in.iimm};
+}
 
 Builder::Builder(Function& fn) : fn_(fn) {
   // Seed the memo with what fn already holds so that building on top of an
   // existing function still shares values.
   for (std::size_t i = 0; i < fn_.instrs.size(); ++i) {
     const Instr& in = fn_.instrs[i];
-    Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm), in.iimm};
+    Key k = key_of(in);
     memo_.emplace(k, static_cast<ValueId>(i));
   }
 }
@@ -27,6 +31,8 @@ std::size_t Builder::KeyHash::operator()(const Key& k) const {
   mix(k.a1);
   mix(k.a2);
   mix(k.imm_bits);
+  mix(k.lo_bits);
+  mix(k.hi_bits);
   mix(static_cast<std::uint64_t>(k.iimm));
   return static_cast<std::size_t>(h);
 }
@@ -40,7 +46,7 @@ ValueId Builder::emit(const Instr& in) {
     CSG_CHECK(op_info(fn_.instrs[in.args[u]].op).result == want,
               std::string("operand ") + std::to_string(i) + " of '" + info.name + "' has the wrong type");
   }
-  Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm), in.iimm};
+  Key k = key_of(in);
   auto it = memo_.find(k);
   if (it != memo_.end()) return it->second;
   const auto id = static_cast<ValueId>(fn_.instrs.size());
@@ -53,6 +59,16 @@ ValueId Builder::constant(double v) {
   CSG_CHECK(!std::isnan(v), "NaN constant");
   Instr in{Op::Const};
   in.imm = v;  // keyed by bit pattern: 0.0 and -0.0 stay distinct
+  return emit(in);
+}
+
+ValueId Builder::constant(double v, double lo, double hi) {
+  CSG_CHECK(lo <= v && v <= hi && std::isfinite(lo) && std::isfinite(hi), "constant outside its enclosure");
+  if (lo == hi) return constant(v);
+  Instr in{Op::Const};
+  in.imm = v;
+  in.lo = lo;
+  in.hi = hi;
   return emit(in);
 }
 

@@ -13,6 +13,8 @@ class Builder {
   explicit Builder(Function& fn);
 
   ValueId constant(double v);
+  // A constant whose real value lies in [lo, hi] (exact when lo == hi == v).
+  ValueId constant(double v, double lo, double hi);
   ValueId bconst(bool v);
   ValueId param(std::int64_t index);
   ValueId coord(Op which);  // X, Y, Z or T
@@ -28,10 +30,11 @@ class Builder {
  private:
   ValueId emit(const Instr& in);
   struct Key {
-    Op op; std::uint32_t a0, a1, a2; std::uint64_t imm_bits; std::int64_t iimm;
+    Op op; std::uint32_t a0, a1, a2; std::uint64_t imm_bits, lo_bits, hi_bits; std::int64_t iimm;
     bool operator==(const Key&) const = default;
   };
   struct KeyHash { std::size_t operator()(const Key& k) const; };
+  static Key key_of(const Instr& in);
   Function& fn_;
   std::unordered_map<Key, ValueId, KeyHash> memo_;
 };

@@ -1,12 +1,17 @@
 #include "compiler/ir/fold.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compiler/ir/scalar_ops.hpp"
 
 namespace csg::ir {
+namespace {
 
-std::optional<double> fold_number(Op op, double a, double b, std::int64_t iimm) {
+using ia::Intervald;
+
+// The double arithmetic of the representative values.
+std::optional<double> near_value(Op op, double a, double b, std::int64_t iimm) {
   namespace s = scalar;
   switch (op) {
     case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
@@ -41,14 +46,142 @@ std::optional<double> fold_number(Op op, double a, double b, std::int64_t iimm) 
   return std::nullopt;
 }
 
-std::optional<bool> fold_compare(Op op, double a, double b) {
+// The interval library's enclosure (the box interpreter's semantics).
+Intervald interval_value(Op op, Intervald a, Intervald b, std::int64_t iimm) {
   switch (op) {
-    case Op::Lt: return a < b;
-    case Op::Le: return a <= b;
-    case Op::Gt: return a > b;
-    case Op::Ge: return a >= b;
-    case Op::Eq: return a == b;
-    case Op::Ne: return a != b;
+    case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      return Intervald::empty();
+    case Op::Add: return ia::add(a, b);
+    case Op::Sub: return ia::sub(a, b);
+    case Op::Mul: return ia::mul(a, b);
+    case Op::Div: return ia::div(a, b);
+    case Op::Neg: return ia::neg(a);
+    case Op::Recip: return ia::recip(a);
+    case Op::Sqr: return ia::sqr(a);
+    case Op::Pown: return ia::pown(a, static_cast<long>(iimm));
+    case Op::Pow: return ia::pow(a, b);
+    case Op::Sqrt: return ia::sqrt(a);
+    case Op::Cbrt: return ia::cbrt(a);
+    case Op::Exp: return ia::exp(a);
+    case Op::Log: return ia::log(a);
+    case Op::Sin: return ia::sin(a);
+    case Op::Cos: return ia::cos(a);
+    case Op::Tan: return ia::tan(a);
+    case Op::Atan2: return ia::atan2(a, b);
+    case Op::Abs: return ia::abs(a);
+    case Op::Sign: return ia::sign(a);
+    case Op::Min: return ia::min(a, b);
+    case Op::Max: return ia::max(a, b);
+    case Op::Floor: return ia::floor(a);
+    case Op::Fract: return ia::fract(a);
+    case Op::Mod: return ia::mod(a, b);
+  }
+  return Intervald::empty();
+}
+
+// The rounding error of s = fl(a + b), exactly (Knuth's TwoSum; s finite).
+double sum_error(double a, double b, double s) {
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb);
+}
+
+// Directed sums from the exact error: tight to the real bound.
+double sum_down(double a, double b) {
+  const double s = a + b;
+  return sum_error(a, b, s) < 0 ? ia::next_down(s) : s;
+}
+double sum_up(double a, double b) {
+  const double s = a + b;
+  return sum_error(a, b, s) > 0 ? ia::next_up(s) : s;
+}
+
+// The enclosure of a correctly rounded r whose real value exceeds r when
+// err > 0 (and is below it when err < 0).
+Intervald around(double r, double err) {
+  if (err > 0) return {r, ia::next_up(r)};
+  if (err < 0) return {ia::next_down(r), r};
+  return {r, r};
+}
+
+// Below this, the residues that fma computes may underflow and lose their sign.
+constexpr double kResidueSafe = 0x1p-900;
+bool residue_safe(double v) { return v == 0 || std::abs(v) >= kResidueSafe; }
+
+// Tighter (and exact where the result is) for + - * / sqrt, the ops IEEE
+// rounds correctly; nullopt where the library's enclosure is used instead.
+std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValue& b, double near) {
+  const Intervald x = a.range, y = b.range;
+  switch (op) {
+    case Op::Add: return Intervald{sum_down(x.lo, y.lo), sum_up(x.hi, y.hi)};
+    case Op::Sub: return Intervald{sum_down(x.lo, -y.hi), sum_up(x.hi, -y.lo)};
+    case Op::Neg: return ia::neg(x);
+    case Op::Mul: case Op::Sqr: {
+      const double p = op == Op::Sqr ? x.lo : y.lo;
+      if (!a.exact() || (op == Op::Mul && !b.exact())) return std::nullopt;
+      if (x.lo == 0 || p == 0) return Intervald{0, 0};
+      if (!residue_safe(near) || !residue_safe(x.lo) || !residue_safe(p)) return std::nullopt;
+      return around(near, std::fma(x.lo, p, -near));
+    }
+    case Op::Div: case Op::Recip: {
+      const double num = op == Op::Recip ? 1.0 : x.lo, den = op == Op::Recip ? x.lo : y.lo;
+      if (!a.exact() || (op == Op::Div && !b.exact()) || den == 0) return std::nullopt;
+      if (num == 0) return Intervald{0, 0};
+      if (!residue_safe(near) || near == 0 || !residue_safe(num) || !residue_safe(den)) return std::nullopt;
+      const double rem = std::fma(-near, den, num);  // num - near * den, exactly
+      return around(near, (rem > 0) == (den > 0) ? rem : -rem);
+    }
+    case Op::Sqrt: {
+      if (!a.exact() || x.lo < 0) return std::nullopt;
+      if (x.lo == 0) return Intervald{0, 0};
+      if (!residue_safe(x.lo)) return std::nullopt;
+      return around(near, std::fma(-near, near, x.lo));
+    }
+    case Op::Abs: case Op::Sign: case Op::Min: case Op::Max: case Op::Floor:  // exact in the library
+    case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
+    case Op::Pown: case Op::Pow: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
+    case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Fract: case Op::Mod:
+    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+ConstValue const_value(const Instr& in) {
+  if (in.inexact()) return {{in.lo, in.hi}, in.imm};
+  return ConstValue::point(in.imm);
+}
+
+void set_const(Instr& in, const ConstValue& v) {
+  in = Instr{Op::Const};
+  in.imm = v.near;
+  if (!v.exact()) {
+    in.lo = v.range.lo;
+    in.hi = v.range.hi;
+  }
+}
+
+std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm) {
+  const auto near = near_value(op, a.near, b.near, iimm);
+  if (!near || !std::isfinite(*near)) return std::nullopt;
+  Intervald r = tight_value(op, a, b, *near).value_or(interval_value(op, a.range, b.range, iimm));
+  if (r.is_empty() || !std::isfinite(r.lo) || !std::isfinite(r.hi)) return std::nullopt;
+  return ConstValue{r, std::clamp(*near, r.lo, r.hi)};
+}
+
+std::optional<bool> fold_compare(Op op, const ConstValue& a, const ConstValue& b) {
+  ia::Tri t = ia::Tri::Unknown;
+  switch (op) {
+    case Op::Lt: t = ia::lt(a.range, b.range); break;
+    case Op::Le: t = ia::le(a.range, b.range); break;
+    case Op::Gt: t = ia::gt(a.range, b.range); break;
+    case Op::Ge: t = ia::ge(a.range, b.range); break;
+    case Op::Eq: t = ia::eq(a.range, b.range); break;
+    case Op::Ne: t = ia::ne(a.range, b.range); break;
     case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Recip:
     case Op::Sqr: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
@@ -57,7 +190,8 @@ std::optional<bool> fold_compare(Op op, double a, double b) {
     case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
       return std::nullopt;
   }
-  return std::nullopt;
+  if (t == ia::Tri::Unknown) return std::nullopt;
+  return t == ia::Tri::True;
 }
 
 }  // namespace csg::ir

@@ -3,11 +3,22 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "compiler/ir/scalar_ops.hpp"
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::ir {
+namespace {
+
+// The T interval around the real numbers in [lo, hi]: outward rounded to
+// float, so a float box still holds the real constant or param value.
+template <class T> ia::Interval<T> enclose(double lo, double hi) {
+  if constexpr (std::is_same_v<T, double>) return ia::Interval<T>::of(lo, hi);
+  else return ia::Interval<T>::of(ia::float_down(lo), ia::float_up(hi));
+}
+
+}  // namespace
 
 Tape compile_tape(const Function& fn) {
   const std::size_t n = fn.instrs.size();
@@ -30,7 +41,8 @@ Tape compile_tape(const Function& fn) {
     if (!live[i]) continue;
     const Instr& in = fn.instrs[i];
     slot[i] = static_cast<std::uint32_t>(tape.steps.size());
-    tape.steps.push_back({in.op, slot[in.args[0]], slot[in.args[1]], slot[in.args[2]], in.imm, in.iimm});
+    tape.steps.push_back({in.op, slot[in.args[0]], slot[in.args[1]], slot[in.args[2]], in.imm, in.iimm,
+                          in.inexact() ? in.lo : in.imm, in.inexact() ? in.hi : in.imm});
     if (in.op == Op::Param) {
       CSG_CHECK(in.iimm >= 0, "negative param index");
       tape.num_params = std::max(tape.num_params, static_cast<std::size_t>(in.iimm) + 1);
@@ -242,12 +254,16 @@ typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<
     I r = I::empty();
     ia::Tri rb = ia::Tri::False;
     switch (s.op) {
-      case Op::Const: r = I::point(static_cast<T>(s.imm)); break;
+      case Op::Const: r = enclose<T>(s.lo, s.hi); break;
       case Op::X: r = x; break;
       case Op::Y: r = y; break;
       case Op::Z: r = z; break;
       case Op::T: r = t; break;
-      case Op::Param: r = I::point(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
+      case Op::Param: {
+        const double value = params[static_cast<std::size_t>(s.iimm)];
+        r = enclose<T>(value, value);
+        break;
+      }
       case Op::Add: r = ia::add(a, b); break;
       case Op::Sub: r = ia::sub(a, b); break;
       case Op::Mul: r = ia::mul(a, b); break;

@@ -20,6 +20,7 @@ struct Tape {
     std::uint32_t a = 0, b = 0, c = 0;  // operand slots
     double imm = 0;
     std::int64_t iimm = 0;
+    double lo = 0, hi = 0;  // Const: the enclosure of its real value (a point when exact)
   };
   std::vector<Step> steps;  // slot i holds the value of steps[i]
   std::uint32_t field = 0, material = 0;

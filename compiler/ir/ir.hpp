@@ -38,8 +38,14 @@ using ValueId = std::uint32_t;  // index into Function::instrs
 struct Instr {
   Op op;
   std::uint32_t args[3] = {0, 0, 0};  // ValueIds of the operands (arity of them)
-  double imm = 0;                     // Const
+  double imm = 0;                     // Const: the value (inexact: a double in [lo, hi])
   std::int64_t iimm = 0;              // Pown exponent, Param index, BConst value
+  // Const only: a constant denotes a real number; when that is not exactly
+  // the double imm, [lo, hi] (lo < hi) encloses it. lo = hi = 0 marks an
+  // exact constant (docs/ir.md, "Constants").
+  double lo = 0, hi = 0;
+
+  bool inexact() const { return lo < hi; }
 };
 
 struct ParamInfo {

@@ -459,6 +459,15 @@ class Parser {
       }
     }
     p_ = save;
+    // An inexact constant: `const 0.7 [0.69999999999999996, 0.70000000000000007]`.
+    if (has_num && is_punct('[')) {
+      next();
+      in.lo = number();
+      expect_punct(',');
+      in.hi = number();
+      expect_punct(']');
+      if (!(in.lo < in.hi)) fail(op_tok, "a constant's enclosure [lo, hi] needs lo < hi");
+    }
   }
 
   void verify() {

@@ -40,6 +40,7 @@ void print_instr(std::ostream& os, const Module& m, const Instr& in, std::size_t
   // The ops with an immediate print it; all others print their operands.
   if (in.op == Op::Const) {
     os << ' ' << format_number(in.imm);
+    if (in.inexact()) os << " [" << format_number(in.lo) << ", " << format_number(in.hi) << ']';
   } else if (in.op == Op::Param) {
     os << ' ' << in.iimm;
     if (in.iimm >= 0 && static_cast<std::uint64_t>(in.iimm) < m.params.size())

@@ -58,7 +58,12 @@ class Checker {
         add(id, std::string("'") + info.name + "' has a stray operand");
     if (in.op == Op::Const) {
       if (std::isnan(in.imm)) add(id, "NaN constant");
-    } else if (in.imm != 0 || std::signbit(in.imm)) {
+      const bool exact = in.lo == 0 && in.hi == 0 && !std::signbit(in.lo) && !std::signbit(in.hi);
+      if (!exact && !(std::isfinite(in.lo) && std::isfinite(in.hi) && in.lo < in.hi && in.lo <= in.imm &&
+                      in.imm <= in.hi))
+        add(id, "constant enclosure [" + std::to_string(in.lo) + ", " + std::to_string(in.hi) +
+                    "] is not an interval around its value");
+    } else if (in.imm != 0 || std::signbit(in.imm) || in.lo != 0 || in.hi != 0) {
       add(id, std::string("'") + info.name + "' has a stray imm");
     }
     if (in.op == Op::Param) {
@@ -87,7 +92,7 @@ class Checker {
     const Instr& in = fn_.instrs[fn_.material];
     if (in.op != Op::Const || std::isnan(in.imm)) return;
     const double id = in.imm;
-    if (!(id >= 0 && id < static_cast<double>(m_.materials.size()) && std::floor(id) == id))
+    if (in.inexact() || !(id >= 0 && id < static_cast<double>(m_.materials.size()) && std::floor(id) == id))
       add(fn_.material, "material id " + std::to_string(id) + " out of range (" +
                             std::to_string(m_.materials.size()) + " materials)");
   }

@@ -2,26 +2,29 @@
 
 #include <cmath>
 
-#include "compiler/ir/fold.hpp"
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::lower {
-namespace {
 
 using ir::Op;
 
-// Only finite results become constants: NaN and inf stay ops, so the
-// interval code sees the undefined operation.
-bool foldable(double v) { return std::isfinite(v); }
-
-}  // namespace
-
 ValueId Emitter::num(double v) { return builder_.constant(v); }
+ValueId Emitter::num(const ir::ConstValue& v) { return builder_.constant(v.near, v.range.lo, v.range.hi); }
 ValueId Emitter::boolean(bool v) { return builder_.bconst(v); }
 
-std::optional<double> Emitter::constant(ValueId v) const {
+std::optional<ir::ConstValue> Emitter::const_value(ValueId v) const {
   const ir::Instr& in = fn_.instrs.at(v);
-  if (in.op == Op::Const) return in.imm;
+  if (in.op == Op::Const) return ir::const_value(in);
+  return std::nullopt;
+}
+
+std::optional<double> Emitter::constant(ValueId v) const {
+  if (auto c = const_value(v)) return c->near;
+  return std::nullopt;
+}
+
+std::optional<double> Emitter::exact_constant(ValueId v) const {
+  if (auto c = const_value(v); c && c->exact()) return c->near;
   return std::nullopt;
 }
 
@@ -32,7 +35,7 @@ std::optional<bool> Emitter::bool_constant(ValueId v) const {
 }
 
 bool Emitter::is_constant(ValueId v, double value) const {
-  auto c = constant(v);
+  auto c = exact_constant(v);
   return c && *c == value && std::signbit(*c) == std::signbit(value);
 }
 
@@ -41,8 +44,8 @@ ValueId Emitter::unary(Op op, ValueId a) {
     if (auto c = bool_constant(a)) return boolean(!*c);
     return builder_.op(op, a);
   }
-  if (auto c = constant(a)) {
-    if (auto r = ir::fold_number(op, *c, 0, 0); r && foldable(*r)) return num(*r);
+  if (auto c = const_value(a)) {
+    if (auto r = ir::fold_number(op, *c, ir::ConstValue::point(0), 0)) return num(*r);
   }
   return builder_.op(op, a);
 }
@@ -53,10 +56,10 @@ ValueId Emitter::binary(Op op, ValueId a, ValueId b) {
     if (ca && cb) return boolean(op == Op::And ? (*ca && *cb) : (*ca || *cb));
     return builder_.op(op, a, b);
   }
-  auto ca = constant(a), cb = constant(b);
+  auto ca = const_value(a), cb = const_value(b);
   if (ca && cb) {
     if (auto r = ir::fold_compare(op, *ca, *cb)) return boolean(*r);
-    if (auto r = ir::fold_number(op, *ca, *cb, 0); r && foldable(*r)) return num(*r);
+    if (auto r = ir::fold_number(op, *ca, *cb, 0)) return num(*r);
   }
   // Exact identities only (they hold for every double, -0 included).
   if ((op == Op::Sub && is_constant(b, 0.0)) || (op == Op::Add && is_constant(b, -0.0)) ||
@@ -74,15 +77,15 @@ ValueId Emitter::select(ValueId cond, ValueId a, ValueId b) {
 ValueId Emitter::pown(ValueId a, std::int64_t n) {
   if (n == 1) return a;
   if (n == 0) return num(1);  // pown(a, 0) = 1 for every a, NaN included
-  if (auto c = constant(a)) {
-    double r = *ir::fold_number(Op::Pown, *c, 0, n);
-    if (foldable(r)) return num(r);
+  if (auto c = const_value(a)) {
+    if (auto r = ir::fold_number(Op::Pown, *c, ir::ConstValue::point(0), n)) return num(*r);
   }
   return builder_.pown(a, n);
 }
 
+// An inexact exponent (`x^(1 + 1e-20)`) is a real power, never an integer one.
 ValueId Emitter::power(ValueId a, ValueId b) {
-  if (auto e = constant(b); e && std::trunc(*e) == *e && std::fabs(*e) <= 1e9)
+  if (auto e = exact_constant(b); e && std::trunc(*e) == *e && std::fabs(*e) <= 1e9)
     return pown(a, static_cast<std::int64_t>(*e));
   return binary(Op::Pow, a, b);
 }

@@ -2,11 +2,12 @@
 // The IR builder plus constant folding: lowering folds operations on
 // constants as it emits them, so `x^(1 + 1)` becomes an integer power, a
 // material field computed by a function is seen to be constant, and default
-// arguments like `r^2` with r = 1 leave no instructions behind. Folding uses
-// the interpreter's scalar semantics and never produces NaN or infinity.
+// arguments like `r^2` with r = 1 leave no instructions behind. Folding
+// (ir/fold) encloses the real result and never produces NaN or infinity.
 #include <optional>
 
 #include "compiler/ir/builder.hpp"
+#include "compiler/ir/fold.hpp"
 
 namespace csg::lower {
 
@@ -17,6 +18,7 @@ class Emitter {
   explicit Emitter(ir::Function& fn) : fn_(fn), builder_(fn) {}
 
   ValueId num(double v);
+  ValueId num(const ir::ConstValue& v);
   ValueId boolean(bool v);
   ValueId param(std::int64_t index) { return builder_.param(index); }
   ValueId coord(ir::Op which) { return builder_.coord(which); }
@@ -27,7 +29,12 @@ class Emitter {
   // a ^ b: an integer power when b is a constant integer, else the real power.
   ValueId power(ValueId a, ValueId b);
 
+  // A constant's representative double (ir::ConstValue::near), for what
+  // takes one number: material fields, param defaults and ranges.
   std::optional<double> constant(ValueId v) const;
+  std::optional<ir::ConstValue> const_value(ValueId v) const;
+  // Only an exact constant has a value that identities and exponents may use.
+  std::optional<double> exact_constant(ValueId v) const;
   std::optional<bool> bool_constant(ValueId v) const;
   bool is_constant(ValueId v, double value) const;
 

@@ -55,7 +55,10 @@ const Value* Lowerer::find_local(const EnvRef& env, const std::string& name) {
 
 Value Lowerer::eval(const fe::Expr& e, const Ctx& ctx) {
   switch (e.kind) {
-    case fe::ExprKind::Number: return Value::number(em().num(static_cast<const fe::NumberExpr&>(e).value));
+    case fe::ExprKind::Number: {
+      const auto& n = static_cast<const fe::NumberExpr&>(e);
+      return Value::number(em().num(ir::ConstValue{{n.lo, n.hi}, n.value}));
+    }
     case fe::ExprKind::Bool: {
       CondNode c;
       c.kind = CondNode::Kind::Const;

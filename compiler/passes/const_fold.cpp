@@ -9,8 +9,10 @@ namespace csg::passes {
 
 using ir::Op;
 
-// Folds in double. A fold that would give NaN is left alone: the op stays
-// and the backends (and the interval evaluator) see the undefined operation.
+// Folds to enclosures of the real results (ir/fold). A fold that would give
+// NaN, inf or nothing is left alone: the op stays and the backends (and the
+// interval evaluator) see the undefined operation. A comparison the
+// enclosures do not decide stays, and so does its select (the hull).
 bool const_fold(ir::Function& fn) {
   Replacements repl(fn.instrs.size());
   bool changed = false;
@@ -44,12 +46,13 @@ bool const_fold(ir::Function& fn) {
         changed = true;
       }
     } else if (all_const) {
-      const double a = arg(0).imm, b = info.arity > 1 ? arg(1).imm : 0.0;
+      const ir::ConstValue a = ir::const_value(arg(0));
+      const ir::ConstValue b = info.arity > 1 ? ir::const_value(arg(1)) : ir::ConstValue::point(0);
       if (auto c = ir::fold_compare(in.op, a, b)) {
         make_bconst(in, *c);
         changed = true;
-      } else if (auto v = ir::fold_number(in.op, a, b, in.iimm); v && !std::isnan(*v)) {
-        make_const(in, *v);
+      } else if (auto v = ir::fold_number(in.op, a, b, in.iimm)) {
+        ir::set_const(in, *v);
         changed = true;
       }
     }

@@ -18,14 +18,14 @@ bool commutative(ir::Op op) {
 struct Key {
   ir::Op op;
   ir::ValueId a, b, c;
-  std::uint64_t imm;
+  std::uint64_t imm, lo, hi;
   std::int64_t iimm;
   bool operator==(const Key&) const = default;
 };
 struct KeyHash {
   std::size_t operator()(const Key& k) const {
     std::uint64_t h = static_cast<std::uint64_t>(k.op);
-    for (std::uint64_t v : {std::uint64_t{k.a}, std::uint64_t{k.b}, std::uint64_t{k.c}, k.imm,
+    for (std::uint64_t v : {std::uint64_t{k.a}, std::uint64_t{k.b}, std::uint64_t{k.c}, k.imm, k.lo, k.hi,
                             static_cast<std::uint64_t>(k.iimm)})
       h = (h ^ v) * 0x100000001B3ull + (h >> 29);
     return static_cast<std::size_t>(h);
@@ -47,7 +47,8 @@ bool cse(ir::Function& fn) {
       std::swap(in.args[0], in.args[1]);
       changed = true;
     }
-    const Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm), in.iimm};
+    const Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm),
+                std::bit_cast<std::uint64_t>(in.lo), std::bit_cast<std::uint64_t>(in.hi), in.iimm};
     auto [it, fresh] = seen.emplace(k, static_cast<ir::ValueId>(i));
     if (!fresh) {
       repl.to[i] = it->second;

@@ -29,9 +29,10 @@ struct Replacements {
 };
 
 inline bool is_const(const ir::Function& fn, ir::ValueId v) { return fn.instrs[v].op == ir::Op::Const; }
+// An exact constant equal to c (an inexact one only encloses its value).
 inline bool is_const(const ir::Function& fn, ir::ValueId v, double c) {
   const ir::Instr& in = fn.instrs[v];
-  return in.op == ir::Op::Const && in.imm == c;
+  return in.op == ir::Op::Const && !in.inexact() && in.imm == c;
 }
 inline bool is_bconst(const ir::Function& fn, ir::ValueId v) { return fn.instrs[v].op == ir::Op::BConst; }
 

@@ -132,7 +132,8 @@ bool simplify(ir::Function& fn) {
         // pow(x, c) for an integer c becomes pown: equal where pow is defined
         // (x >= 0), and defined for x < 0 where pow was NaN (refinement).
         // An odd c needs x != -0: pow reads -0 as +0, but pown(-0, -1) = -inf.
-        if (B.op == Op::Const && std::floor(B.imm) == B.imm &&
+        // An inexact c only encloses its value, which need not be an integer.
+        if (B.op == Op::Const && !B.inexact() && std::floor(B.imm) == B.imm &&
             std::abs(B.imm) <= static_cast<double>(kMaxExponent)) {
           const auto n = static_cast<std::int64_t>(B.imm);
           if (n % 2 == 0 || not_minus_zero(fn, a)) pown(a, n);

@@ -2,7 +2,8 @@
 # docs/rendering.md is the contract; tests/conformance/README.md the tolerances.
 add_executable(conformance_test
   backend.cpp scenes.cpp probe.cpp analytic.cpp
-  examples_test.cpp agreement_test.cpp analytic_test.cpp extremes_test.cpp effects_test.cpp)
+  examples_test.cpp agreement_test.cpp analytic_test.cpp extremes_test.cpp effects_test.cpp
+  constants_test.cpp)
 target_link_libraries(conformance_test PRIVATE csg_render_reference csg_render_glsl csg_image csg_driver
                       GTest::gtest_main csg_defaults)
 target_compile_definitions(conformance_test PRIVATE CSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -88,7 +88,7 @@ std::string expand(const ir::Function& fn, ir::ValueId id, const Target& target,
       if (k >= arity) throw InternalError("c_like: pattern operand beyond the op's arity");
       out += value_name(in.args[k]);
     } else if (c == 'c') {
-      out += target.constant(in.imm, mode);
+      out += target.constant(in, mode);
     } else if (c == 'b') {
       out += target.bool_constant(in.iimm != 0, mode);
     } else if (c == 'n') {

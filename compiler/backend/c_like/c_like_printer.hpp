@@ -24,7 +24,8 @@ class Target {
   // constant (imm), $b the boolean constant, $n the integer immediate, $p the
   // param (iimm). Taking the instruction lets a spelling depend on it (pown's sign).
   virtual std::string pattern(const ir::Instr& in, Mode mode) const = 0;
-  virtual std::string constant(double value, Mode mode) const = 0;
+  // The value of a Const (imm, or the enclosure [lo, hi] of an inexact one).
+  virtual std::string constant(const ir::Instr& in, Mode mode) const = 0;
   virtual std::string bool_constant(bool value, Mode mode) const = 0;
   virtual std::string param(std::int64_t index, Mode mode) const = 0;
 };

@@ -38,10 +38,11 @@ std::vector<UniformInfo> uniforms_for(const ir::Module& module, bool time, const
       {"u_max_steps", UniformType::Int, "interval evaluations per ray before the cap answer"},
   };
   if (o.shadows) u.push_back({"u_shadow_eps", UniformType::Float, "shadow-ray epsilon"});
-  if (time) u.push_back({"u_time", UniformType::Float, "time t"});
+  // t and params are vec2 enclosures of their real values (flushed_enclosure).
+  if (time) u.push_back({"u_time", UniformType::Vec2, "time t: [lo, hi] around it"});
   for (std::int64_t i : params) {
     const ir::ParamInfo& p = module.params[static_cast<std::size_t>(i)];
-    UniformInfo info{param_uniform(p), UniformType::Float, "param " + p.name};
+    UniformInfo info{param_uniform(p), UniformType::Vec2, "param " + p.name + ": [lo, hi] around it"};
     info.param_index = static_cast<int>(i);
     info.lo = p.lo;
     info.hi = p.hi;

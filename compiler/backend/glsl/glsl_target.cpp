@@ -24,7 +24,7 @@ std::string point_pattern(const ir::Instr& in) {
     case Op::X: return "p.x";
     case Op::Y: return "p.y";
     case Op::Z: return "p.z";
-    case Op::T: return "u_time";
+    case Op::T: return "u_time.x";
     case Op::Param: return "$p";
     case Op::Recip: return "1.0 / $0";
     case Op::Pown:
@@ -61,7 +61,7 @@ std::string interval_pattern(const ir::Instr& in) {
     case Op::X: return "X";
     case Op::Y: return "Y";
     case Op::Z: return "Z";
-    case Op::T: return "vec2(u_time)";
+    case Op::T: return "u_time";
     case Op::Param: return "$p";
     case Op::Add: return "iadd($0, $1)";
     case Op::Sub: return "isub($0, $1)";
@@ -133,15 +133,24 @@ std::string GlslTarget::pattern(const ir::Instr& in, Mode mode) const {
   return mode == Mode::Point ? point_pattern(in) : interval_pattern(in);
 }
 
-// An interval constant is the tightest float enclosure of the double.
-std::string GlslTarget::constant(double value, Mode mode) const {
-  if (mode == Mode::Point) return float_literal(static_cast<float>(value));
-  float lo = ia::float_down(value), hi = ia::float_up(value);
-  // An infinite point means "beyond the largest float" (ia::Interval::point).
-  if (std::isinf(lo) && lo > 0) lo = std::numeric_limits<float>::max();
-  if (std::isinf(hi) && hi < 0) hi = -std::numeric_limits<float>::max();
-  if (lo == hi) return "vec2(" + float_literal(lo) + ")";
-  return "vec2(" + float_literal(lo) + ", " + float_literal(hi) + ")";
+FloatPair flushed_enclosure(double lo, double hi) {
+  constexpr float kMin = std::numeric_limits<float>::min(), kMax = std::numeric_limits<float>::max();
+  FloatPair r{ia::float_down(lo), ia::float_up(hi)};
+  // An infinite bound toward the inside means "beyond the largest float".
+  if (std::isinf(r.lo) && r.lo > 0) r.lo = kMax;
+  if (std::isinf(r.hi) && r.hi < 0) r.hi = -kMax;
+  if (r.lo != 0 && std::abs(r.lo) < kMin) r.lo = r.lo > 0 ? 0.0f : -kMin;
+  if (r.hi != 0 && std::abs(r.hi) < kMin) r.hi = r.hi > 0 ? kMin : 0.0f;
+  return r;
+}
+
+// An interval constant is the tightest flush-to-zero float enclosure of the
+// real value; a point constant is its nearest float.
+std::string GlslTarget::constant(const ir::Instr& in, Mode mode) const {
+  if (mode == Mode::Point) return float_literal(static_cast<float>(in.imm));
+  const FloatPair r = in.inexact() ? flushed_enclosure(in.lo, in.hi) : flushed_enclosure(in.imm, in.imm);
+  if (r.lo == r.hi) return "vec2(" + float_literal(r.lo) + ")";
+  return "vec2(" + float_literal(r.lo) + ", " + float_literal(r.hi) + ")";
 }
 
 std::string GlslTarget::bool_constant(bool value, Mode mode) const {
@@ -152,7 +161,8 @@ std::string GlslTarget::bool_constant(bool value, Mode mode) const {
 std::string GlslTarget::param(std::int64_t index, Mode mode) const {
   if (index < 0 || static_cast<std::size_t>(index) >= module_.params.size()) internal_error("glsl: param index");
   const std::string u = param_uniform(module_.params[static_cast<std::size_t>(index)]);
-  return mode == Mode::Point ? u : "vec2(" + u + ")";
+  // The uniform holds the enclosure (flushed_enclosure); a point reads its lower end.
+  return mode == Mode::Point ? u + ".x" : u;
 }
 
 }  // namespace csg::backend::glsl

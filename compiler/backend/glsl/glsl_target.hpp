@@ -13,7 +13,7 @@ class GlslTarget final : public c_like::Target {
   explicit GlslTarget(const ir::Module& module) : module_(module) {}
   std::string type_name(ir::ValueType type, c_like::Mode mode) const override;
   std::string pattern(const ir::Instr& in, c_like::Mode mode) const override;
-  std::string constant(double value, c_like::Mode mode) const override;
+  std::string constant(const ir::Instr& in, c_like::Mode mode) const override;
   std::string bool_constant(bool value, c_like::Mode mode) const override;
   std::string param(std::int64_t index, c_like::Mode mode) const override;
 
@@ -23,6 +23,16 @@ class GlslTarget final : public c_like::Target {
 
 // A float literal that reads back to exactly v (INF for infinities).
 std::string float_literal(float v);
+// The float interval around the reals in [lo, hi] as the shader's
+// flush-to-zero arithmetic reads it: outward to floats, then a denormal
+// bound out to 0 or +-FLT_MIN (a denormal operand counts as 0 there, so a
+// denormal pair would collapse); infinite bounds as in ia::Interval::of.
+// Constants, params and t reach the shader through this.
+struct FloatPair {
+  float lo, hi;
+};
+FloatPair flushed_enclosure(double lo, double hi);
+
 // "u_param_" + the param's name with anything but [A-Za-z0-9_] as '_'.
 std::string param_uniform(const ir::ParamInfo& p);
 

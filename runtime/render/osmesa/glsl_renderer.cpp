@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "compiler/backend/glsl/glsl_backend.hpp"
+#include "compiler/backend/glsl/glsl_target.hpp"
 #include "compiler/support/internal_error.hpp"
 #include "runtime/render/osmesa/gl_draw.hpp"
 
@@ -38,7 +39,11 @@ double param_value(const RenderJob& job, int index) {
 UniformValue uniform_value(const glsl::UniformInfo& u, const RenderJob& job, const CameraFrame& fr) {
   const auto vec3 = [&](Vec3 v) { return UniformValue::v3(u.name, f(v.x), f(v.y), f(v.z)); };
   UniformValue v;
-  if (u.param_index >= 0) v = UniformValue::f1(u.name, f(param_value(job, u.param_index)));
+  const auto enclosure = [&](double d) {
+    const glsl::FloatPair r = glsl::flushed_enclosure(d, d);
+    return UniformValue::v2(u.name, r.lo, r.hi);
+  };
+  if (u.param_index >= 0) v = enclosure(param_value(job, u.param_index));
   else if (u.name == "u_resolution") v = UniformValue::v2(u.name, f(job.width), f(job.height));
   else if (u.name == "u_eye") v = vec3(fr.eye);
   else if (u.name == "u_right") v = vec3(fr.right);
@@ -48,7 +53,7 @@ UniformValue uniform_value(const glsl::UniformInfo& u, const RenderJob& job, con
   else if (u.name == "u_eps") v = UniformValue::f1(u.name, f(job.eps));
   else if (u.name == "u_shadow_eps") v = UniformValue::f1(u.name, f(job.shadow_eps));
   else if (u.name == "u_max_steps") v = UniformValue::i1(u.name, job.max_steps);
-  else if (u.name == "u_time") v = UniformValue::f1(u.name, f(job.t));
+  else if (u.name == "u_time") v = enclosure(job.t);
   else if (u.name == "u_reflections") v = UniformValue::i1(u.name, job.effects.reflections);
   else if (u.name == "u_transparency") v = UniformValue::f1(u.name, f(job.effects.transparency));
   else internal_error("GLSL backend declared uniform " + u.name + ", which the renderer does not know");

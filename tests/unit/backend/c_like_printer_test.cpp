@@ -23,7 +23,7 @@ class Toy final : public Target {
     if (ir::op_info(in.op).arity == 0) return ir::op_info(in.op).name;
     return std::string(ir::op_info(in.op).name) + "($0)";
   }
-  std::string constant(double v, Mode) const override { return "C" + std::to_string(static_cast<int>(v)); }
+  std::string constant(const ir::Instr& in, Mode) const override { return "C" + std::to_string(static_cast<int>(in.imm)); }
   std::string bool_constant(bool v, Mode) const override { return v ? "T" : "F"; }
   std::string param(std::int64_t i, Mode) const override { return "P" + std::to_string(i); }
 };

@@ -67,14 +67,14 @@ TEST(GlslSelection, EffectsOnlyWhenRequested) {
 TEST(GlslSelection, TimeOnlyWhenRead) {
   EXPECT_FALSE(contains(emit_text(kSphere).fragment, "u_time"));
   const GlslProgram p = emit_text("scene main = x*x + y*y + z*z - (1 + 0.1*sin(t));");
-  EXPECT_TRUE(contains(p.fragment, "uniform float u_time;"));
+  EXPECT_TRUE(contains(p.fragment, "uniform vec2 u_time;"));
   EXPECT_TRUE(contains(p.fragment, "isin("));
 }
 
 TEST(GlslSelection, OnlyReadParamsAreUniforms) {
   const GlslProgram p = emit_text("param used = 1 in [0.5, 2];\nparam unused = 3 in [0, 4];\n"
                                   "scene main = x*x + y*y + z*z - used;");
-  EXPECT_TRUE(contains(p.fragment, "uniform float u_param_used;"));
+  EXPECT_TRUE(contains(p.fragment, "uniform vec2 u_param_used;"));
   EXPECT_FALSE(contains(p.fragment, "unused"));
   int params = 0;
   for (const auto& u : p.uniforms) {

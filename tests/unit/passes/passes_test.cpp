@@ -56,11 +56,30 @@ TEST(Cse, SharesDuplicatesAndOrdersCommutativeOperands) {
 TEST(ConstFold, FoldsButNeverToNaN) {
   EXPECT_EQ(after(const_fold, "  %0 = const 2\n  %1 = const 3\n  %2 = mul %0, %1\n  %3 = sqrt %2\n"
                               "  %4 = const 0\n  field %3\n  material %4\n"),
-            "  %0 = const 2.449489742783178\n  %1 = const 0\n  field %0\n  material %1\n}\n");
+            "  %0 = const 2.449489742783178 [2.449489742783178, 2.4494897427831783]\n  %1 = const 0\n"
+            "  field %0\n  material %1\n}\n");
   const std::string nan = after(const_fold, "  %0 = const -1\n  %1 = sqrt %0\n  %2 = const 0\n  field %1\n  material %2\n", false);
   EXPECT_NE(nan.find("sqrt %0"), std::string::npos);
   const std::string inf = after(const_fold, "  %0 = const inf\n  %1 = const 0\n  %2 = mul %0, %1\n  field %2\n  material %1\n", false);
   EXPECT_NE(inf.find("mul"), std::string::npos);
+}
+
+// Constants denote reals: an exact result stays a point, an inexact one
+// becomes its enclosure, and an undecided comparison keeps the select.
+TEST(ConstFold, FoldsToEnclosuresOfTheRealResult) {
+  EXPECT_EQ(after(const_fold, "  %0 = const 0.25\n  %1 = const 3\n  %2 = mul %0, %1\n  %3 = const 0\n  field %2\n  material %3\n"),
+            "  %0 = const 0.75\n  %1 = const 0\n  field %0\n  material %1\n}\n");
+  EXPECT_EQ(after(const_fold, "  %0 = const 1\n  %1 = const 3\n  %2 = div %0, %1\n  %3 = const 0\n  field %2\n  material %3\n"),
+            "  %0 = const 0.3333333333333333 [0.3333333333333333, 0.33333333333333337]\n  %1 = const 0\n"
+            "  field %0\n  material %1\n}\n");
+  const std::string tiny = "  %0 = x\n  %1 = const 1\n  %2 = const 1e-20 [1e-20, 1.0000000000000001e-20]\n";
+  EXPECT_EQ(after(const_fold, tiny + "  %3 = add %1, %2\n  %4 = gt %3, %1\n  %5 = select %4, %0, %1\n"
+                                     "  %6 = const 0\n  field %5\n  material %6\n"),
+            "  %0 = x\n  %1 = const 1\n  %2 = const 1 [1, 1.0000000000000002]\n  %3 = gt %2, %1\n"
+            "  %4 = select %3, %0, %1\n  %5 = const 0\n  field %4\n  material %5\n}\n");
+  // A decided comparison of enclosures still folds.
+  EXPECT_EQ(after(const_fold, tiny + "  %3 = lt %2, %1\n  %4 = select %3, %0, %1\n  %5 = const 0\n  field %4\n  material %5\n"),
+            "  %0 = x\n  %1 = const 0\n  field %0\n  material %1\n}\n");
 }
 
 TEST(ConstFold, ConditionsAndSelects) {
