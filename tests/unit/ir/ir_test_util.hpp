@@ -54,7 +54,8 @@ inline bool same_module(const Module& a, const Module& b) {
       if (!same_bits(f.bounds_lo[k], g.bounds_lo[k]) || !same_bits(f.bounds_hi[k], g.bounds_hi[k])) return false;
     for (std::size_t i = 0; i < f.instrs.size(); ++i) {
       const Instr &x = f.instrs[i], &y = g.instrs[i];
-      if (x.op != y.op || !same_bits(x.imm, y.imm) || x.iimm != y.iimm ||
+      if (x.op != y.op || !same_bits(x.imm, y.imm) || !same_bits(x.lo, y.lo) || !same_bits(x.hi, y.hi) ||
+          x.iimm != y.iimm ||
           std::memcmp(x.args, y.args, sizeof x.args) != 0)
         return false;
     }

@@ -80,6 +80,28 @@ scene s {   # no bounds: the default box
   EXPECT_EQ(fn.bounds_lo[0], -2.0);
 }
 
+TEST(Text, InexactConstantRoundTrips) {
+  const std::string text = R"(csgir 1
+material 0 "d" color(0, 0, 0) specular 0 shininess 0 reflect 0 transparency 0
+
+scene s bounds(-2, -2, -2, 2, 2, 2) {
+  %0 = const 0.7 [0.6999999999999998, 0.7000000000000001]
+  %1 = const 0
+  field %0
+  material %1
+}
+)";
+  const ParseResult r = parse_module(text);
+  ASSERT_TRUE(r.module) << format_parse_error(r.errors[0]);
+  const Instr& c = r.module->scenes[0].instrs[0];
+  EXPECT_TRUE(c.inexact());
+  EXPECT_EQ(c.lo, 0.6999999999999998);
+  EXPECT_EQ(c.hi, 0.7000000000000001);
+  EXPECT_EQ(print_module(*r.module), text);
+  EXPECT_FALSE(parse_module("csgir 1\nmaterial 0 \"d\" color(0, 0, 0) specular 0 shininess 0 reflect 0 transparency 0\n"
+                            "scene s {\n  %0 = const 1 [2, 3]\n  field %0\n  material %0\n}\n").module);
+}
+
 TEST(Text, RandomModulesRoundTrip) {
   for (std::uint32_t seed = 1; seed <= 300; ++seed) {
     const Module m = test::random_module(seed, {.size = 10 + static_cast<int>(seed % 40)});
