@@ -92,7 +92,11 @@ class Checker {
     const Instr& in = fn_.instrs[fn_.material];
     if (in.op != Op::Const || std::isnan(in.imm)) return;
     const double id = in.imm;
-    if (in.inexact() || !(id >= 0 && id < static_cast<double>(m_.materials.size()) && std::floor(id) == id))
+    if (in.inexact()) {
+      add(fn_.material, "material id must be an exact constant");
+      return;
+    }
+    if (!(id >= 0 && id < static_cast<double>(m_.materials.size()) && std::floor(id) == id))
       add(fn_.material, "material id " + std::to_string(id) + " out of range (" +
                             std::to_string(m_.materials.size()) + " materials)");
   }

@@ -63,7 +63,7 @@ TEST(Verifier, CatchesEachKindOfMalformedFunction) {
       {"material id", [](Module& m) { m.scenes[0].instrs[3].imm = 2; }, "material id 2"},
       {"material id fraction", [](Module& m) { m.scenes[0].instrs[3].imm = 0.5; }, "material id 0.5"},
       {"enclosure", [](Module& m) { m.scenes[0].instrs[3].lo = 1; m.scenes[0].instrs[3].hi = 2; }, "not an interval around"},
-      {"inexact material id", [](Module& m) { m.scenes[0].instrs[3].lo = -0.5; m.scenes[0].instrs[3].hi = 0.5; }, "material id 0"},
+      {"inexact material id", [](Module& m) { m.scenes[0].instrs[3].lo = -0.5; m.scenes[0].instrs[3].hi = 0.5; }, "material id must be an exact constant"},
       {"nan const", [](Module& m) { m.scenes[0].instrs[3].imm = std::numeric_limits<double>::quiet_NaN(); }, "NaN constant"},
       {"pown via imm", [](Module& m) { m.scenes[0].instrs[2].iimm = 3; }, "stray iimm"},
       {"stray imm", [](Module& m) { m.scenes[0].instrs[0].imm = 3; }, "stray imm"},
