@@ -9,6 +9,16 @@
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::ir {
+namespace {
+
+// The T interval around the real numbers in [lo, hi]: outward rounded to
+// float, so a float box still holds the real constant or param value.
+template <class T> ia::Interval<T> enclose(double lo, double hi) {
+  if constexpr (std::is_same_v<T, double>) return ia::Interval<T>::of(lo, hi);
+  else return ia::Interval<T>::of(ia::float_down(lo), ia::float_up(hi));
+}
+
+}  // namespace
 
 Tape compile_tape(const Function& fn) {
   const std::size_t n = fn.instrs.size();
@@ -31,7 +41,8 @@ Tape compile_tape(const Function& fn) {
     if (!live[i]) continue;
     const Instr& in = fn.instrs[i];
     slot[i] = static_cast<std::uint32_t>(tape.steps.size());
-    tape.steps.push_back({in.op, slot[in.args[0]], slot[in.args[1]], slot[in.args[2]], in.imm, in.iimm});
+    tape.steps.push_back({in.op, slot[in.args[0]], slot[in.args[1]], slot[in.args[2]], in.imm, in.iimm,
+                          in.inexact() ? in.lo : in.imm, in.inexact() ? in.hi : in.imm});
     if (in.op == Op::Param) {
       CSG_CHECK(in.iimm >= 0, "negative param index");
       tape.num_params = std::max(tape.num_params, static_cast<std::size_t>(in.iimm) + 1);
@@ -226,19 +237,6 @@ Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
 
 // ---- boxes ----
 
-namespace {
-// A double (constant or param) as a T interval that holds it: float boxes
-// round outward, never to nearest.
-template <class T> ia::Interval<T> enclose(double v) {
-  if constexpr (std::is_same_v<T, double>) {
-    return ia::Interval<T>::point(v);
-  } else {
-    if (std::isinf(v)) return ia::Interval<T>::point(static_cast<T>(v));  // beyond max, as points are
-    return ia::Interval<T>::of(ia::float_down(v), ia::float_up(v));
-  }
-}
-}  // namespace
-
 template <class T>
 BoxEvaluator<T>::BoxEvaluator(const Function& fn)
     : tape_(compile_tape(fn)), num_(tape_.steps.size(), I::entire()), bool_(tape_.steps.size()) {}
@@ -256,12 +254,16 @@ typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<
     I r = I::empty();
     ia::Tri rb = ia::Tri::False;
     switch (s.op) {
-      case Op::Const: r = enclose<T>(s.imm); break;
+      case Op::Const: r = enclose<T>(s.lo, s.hi); break;
       case Op::X: r = x; break;
       case Op::Y: r = y; break;
       case Op::Z: r = z; break;
       case Op::T: r = t; break;
-      case Op::Param: r = enclose<T>(params[static_cast<std::size_t>(s.iimm)]); break;
+      case Op::Param: {
+        const double value = params[static_cast<std::size_t>(s.iimm)];
+        r = enclose<T>(value, value);
+        break;
+      }
       case Op::Add: r = ia::add(a, b); break;
       case Op::Sub: r = ia::sub(a, b); break;
       case Op::Mul: r = ia::mul(a, b); break;
