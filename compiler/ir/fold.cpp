@@ -110,8 +110,10 @@ constexpr double kResidueSafe = 0x1p-900;
 bool residue_safe(double v) { return v == 0 || std::abs(v) >= kResidueSafe; }
 
 // Tighter (and exact where the result is) for + - * / sqrt, the ops IEEE
-// rounds correctly; nullopt where the library's enclosure is used instead.
-std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValue& b, double near) {
+// rounds correctly, and for pown and fract where no product or difference
+// rounds; nullopt where the library's enclosure is used instead.
+std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm,
+                                     double near) {
   const Intervald x = a.range, y = b.range;
   switch (op) {
     case Op::Add: return Intervald{sum_down(x.lo, y.lo), sum_up(x.hi, y.hi)};
@@ -138,10 +140,31 @@ std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValu
       if (!residue_safe(x.lo)) return std::nullopt;
       return around(near, std::fma(-near, near, x.lo));
     }
+    case Op::Pown: {
+      // A non-negative power of an exact constant, exact when every product
+      // of the square-free chain is (x^3 of a small integer, say).
+      if (!a.exact() || iimm < 0 || iimm > 64) return std::nullopt;
+      double p = 1;
+      for (std::int64_t k = 0; k < iimm; ++k) {
+        const double q = p * x.lo;
+        if (!std::isfinite(q) || !residue_safe(q) || !residue_safe(p) || !residue_safe(x.lo) ||
+            std::fma(p, x.lo, -q) != 0)
+          return std::nullopt;
+        p = q;
+      }
+      return p == near ? std::optional<Intervald>(Intervald{p, p}) : std::nullopt;
+    }
+    case Op::Fract: {
+      // a - floor(a) is one subtraction: exact when TwoSum finds no error.
+      if (!a.exact() || !std::isfinite(x.lo)) return std::nullopt;
+      const double fl = std::floor(x.lo);
+      if (sum_error(x.lo, -fl, near) != 0 || near != x.lo - fl) return std::nullopt;
+      return Intervald{near, near};
+    }
     case Op::Abs: case Op::Sign: case Op::Min: case Op::Max: case Op::Floor:  // exact in the library
     case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
-    case Op::Pown: case Op::Pow: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
-    case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Fract: case Op::Mod:
+    case Op::Pow: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
+    case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Mod:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
     case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
       return std::nullopt;
@@ -168,7 +191,7 @@ void set_const(Instr& in, const ConstValue& v) {
 std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm) {
   const auto near = near_value(op, a.near, b.near, iimm);
   if (!near || !std::isfinite(*near)) return std::nullopt;
-  Intervald r = tight_value(op, a, b, *near).value_or(interval_value(op, a.range, b.range, iimm));
+  Intervald r = tight_value(op, a, b, iimm, *near).value_or(interval_value(op, a.range, b.range, iimm));
   if (r.is_empty() || !std::isfinite(r.lo) || !std::isfinite(r.hi)) return std::nullopt;
   return ConstValue{r, std::clamp(*near, r.lo, r.hi)};
 }

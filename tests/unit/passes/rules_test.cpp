@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,15 @@ void check_row(const Row& row) {
 
 // Rows are named by their index in the table (the failure prints the row).
 std::string row_name(const ::testing::TestParamInfo<Row>& info) { return "row" + std::to_string(info.index); }
+// ctest lists a row by its rewritten instruction, not by the Row's bytes.
+void PrintTo(const Row& row, std::ostream* os) {
+  const std::string body = row.body;
+  const std::size_t field = body.rfind("  field");
+  const std::size_t start = body.rfind("  %", field == std::string::npos ? body.size() : field);
+  const std::size_t end = body.find('\n', start == std::string::npos ? 0 : start);
+  *os << '"' << (start == std::string::npos ? body : body.substr(start + 2, end - start - 2)) << "\" -> \"" << row.want
+      << '"';
+}
 
 class SimplifyRule : public ::testing::TestWithParam<Row> {};
 TEST_P(SimplifyRule, RewritesAndKeepsValues) { check_row(GetParam()); }
@@ -205,6 +215,8 @@ TEST_P(ConstFoldRule, FoldsAndKeepsValues) { check_row(GetParam()); }
 
 #define KK(a, b) "  %0 = x\n  %1 = const " a "\n  %2 = const " b "\n"
 
+// Folds give enclosures of the real result: exact where no operation rounds
+// (+ - * / sqrt pown fract), else the interval library's (pow, mod, atan2).
 const Row kConstFoldRows[] = {
     {const_fold, KK("2", "3") "  %3 = mul %1, %2\n  field %3\n", "const 6"},
     {const_fold, KK("0", "-0") "  %3 = add %1, %2\n  field %3\n", "const 0"},
@@ -213,28 +225,30 @@ const Row kConstFoldRows[] = {
     {const_fold, KK("0", "0") "  %3 = sub %1, %2\n  field %3\n", "const 0"},
     {const_fold, KK("0", "-1") "  %3 = mul %1, %2\n  field %3\n", "const -0"},
     {const_fold, KK("-1", "0") "  %3 = mul %1, %2\n  field %3\n", "const -0"},
-    {const_fold, KK("1", "0") "  %3 = div %1, %2\n  field %3\n", "const inf"},
-    {const_fold, KK("1", "-0") "  %3 = div %1, %2\n  field %3\n", "const -inf"},
+    {const_fold, KK("1", "0") "  %3 = div %1, %2\n  field %3\n", "div %1, %2"},  // inf: no real value, kept
+    {const_fold, KK("1", "-0") "  %3 = div %1, %2\n  field %3\n", "div %1, %2"},  // inf: kept
     {const_fold, KK("0", "0") "  %3 = div %1, %2\n  field %3\n", "div %1, %2"},         // NaN: kept
     {const_fold, KK("inf", "0") "  %3 = mul %1, %2\n  field %3\n", "mul %1, %2"},       // NaN: kept
     {const_fold, KK("inf", "inf") "  %3 = sub %1, %2\n  field %3\n", "sub %1, %2"},     // NaN: kept
     {const_fold, KK("-1", "0") "  %3 = sqrt %1\n  field %3\n", "sqrt %1"},               // NaN: kept
     {const_fold, KK("-0", "0") "  %3 = neg %1\n  field %3\n", "const 0"},
-    {const_fold, KK("-0", "0") "  %3 = recip %1\n  field %3\n", "const -inf"},
-    {const_fold, KK("-0", "0") "  %3 = pown %1, -1\n  field %3\n", "const -inf"},
-    {const_fold, KK("-0", "0") "  %3 = pown %1, -2\n  field %3\n", "const inf"},
+    {const_fold, KK("-0", "0") "  %3 = recip %1\n  field %3\n", "recip %1"},  // inf: kept
+    {const_fold, KK("-0", "0") "  %3 = pown %1, -1\n  field %3\n", "pown %1, -1"},  // inf: kept
+    {const_fold, KK("-0", "0") "  %3 = pown %1, -2\n  field %3\n", "pown %1, -2"},  // inf: kept
     {const_fold, KK("-2", "0") "  %3 = pown %1, 3\n  field %3\n", "const -8"},
     {const_fold, KK("-8", "0.5") "  %3 = pow %1, %2\n  field %3\n", "pow %1, %2"},      // NaN: kept
-    {const_fold, KK("4", "0.5") "  %3 = pow %1, %2\n  field %3\n", "const 2"},
+    {const_fold, KK("4", "0.5") "  %3 = pow %1, %2\n  field %3\n",
+     "const 2 [1.9999999999999991, 2.0000000000000018]"},
     {const_fold, KK("-0", "0") "  %3 = sqrt %1\n  field %3\n", "const -0"},
     {const_fold, KK("-0", "0") "  %3 = abs %1\n  field %3\n", "const 0"},
     {const_fold, KK("-0", "0") "  %3 = sign %1\n  field %3\n", "const -0"},
     {const_fold, KK("-0", "0") "  %3 = min %1, %2\n  field %3\n", "const -0"},
     {const_fold, KK("-0.5", "0") "  %3 = floor %1\n  field %3\n", "const -1"},
     {const_fold, KK("-0.25", "0") "  %3 = fract %1\n  field %3\n", "const 0.75"},
-    {const_fold, KK("-5", "3") "  %3 = mod %1, %2\n  field %3\n", "const 1"},
+    {const_fold, KK("-5", "3") "  %3 = mod %1, %2\n  field %3\n",
+     "const 1 [0.999999999999999, 1.000000000000001]"},
     {const_fold, KK("1", "0") "  %3 = mod %1, %2\n  field %3\n", "mod %1, %2"},          // NaN: kept
-    {const_fold, KK("-0", "-1") "  %3 = atan2 %1, %2\n  field %3\n", "const 3.141592653589793"},  // one zero
+    {const_fold, KK("-0", "-1") "  %3 = atan2 %1, %2\n  field %3\n", "const 3.141592653589793 [3.1415926535897913, 3.1415926535897936]"},  // pi, irrational: an enclosure
     // conditions on constants, and/or with one constant side, select on a constant
     {const_fold, KK("-0", "0") "  %3 = lt %1, %2\n  %4 = select %3, %0, %1\n  field %4\n", "const -0"},
     {const_fold, KK("-0", "0") "  %3 = eq %1, %2\n  %4 = select %3, %0, %1\n  field %4\n", "x"},
