@@ -1,0 +1,77 @@
+#pragma once
+// HyperFun's library functions (f >= 0 inside), in double, written from the
+// definitions HyperFun's sources give, for hyperfun_test.cpp. Array arguments
+// of HyperFun become fixed-size ones here.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+
+namespace csg::test::hf {
+
+using V3 = std::array<double, 3>;
+using Formula = std::function<double(double, double, double, double)>;
+
+inline double sq(double v) { return v * v; }
+
+// hfSphere: R^2 - |x - c|^2.
+inline double sphere(V3 x, V3 c, double R) { return R * R - sq(x[0] - c[0]) - sq(x[1] - c[1]) - sq(x[2] - c[2]); }
+
+// hfEllipsoid: 1 - ((x-x0)/a)^2 - ((y-y0)/b)^2 - ((z-z0)/c)^2.
+inline double ellipsoid(V3 x, V3 c, double a, double b, double cc) {
+  return 1 - sq((x[0] - c[0]) / a) - sq((x[1] - c[1]) / b) - sq((x[2] - c[2]) / cc);
+}
+
+// The two coordinates other than axis, in x, y, z order.
+inline std::size_t other(std::size_t axis, std::size_t k) { return axis == 0 ? 1 + k : axis == 1 ? 2 * k : k; }
+
+// hfCylinderX/Y/Z: R^2 minus the squared offsets off the axis.
+inline double cylinder(V3 x, V3 c, double R, std::size_t axis) {
+  std::size_t u = other(axis, 0), v = other(axis, 1);
+  return R * R - sq(x[u] - c[u]) - sq(x[v] - c[v]);
+}
+
+// hfEllCylX/Y/Z: 1 - (u/a)^2 - (v/b)^2.
+inline double ell_cylinder(V3 x, V3 c, double a, double b, std::size_t axis) {
+  std::size_t u = other(axis, 0), v = other(axis, 1);
+  return 1 - sq((x[u] - c[u]) / a) - sq((x[v] - c[v]) / b);
+}
+
+// hfEllConeX/Y/Z (hfConeX/Y/Z: a = b = R): w^2 - (u/a)^2 - (v/b)^2.
+inline double ell_cone(V3 x, V3 c, double a, double b, std::size_t axis) {
+  std::size_t u = other(axis, 0), v = other(axis, 1);
+  return sq(x[axis] - c[axis]) - sq((x[u] - c[u]) / a) - sq((x[v] - c[v]) / b);
+}
+
+// hfTorusX/Y/Z: r0^2 - |x - c|^2 - R^2 + 2 R sqrt(u^2 + v^2).
+inline double torus(V3 x, V3 c, double R, double r0, std::size_t axis) {
+  std::size_t u = other(axis, 0), v = other(axis, 1);
+  double uu = sq(x[u] - c[u]), vv = sq(x[v] - c[v]), ww = sq(x[axis] - c[axis]);
+  return r0 * r0 - uu - vv - ww - R * R + 2 * R * std::sqrt(uu + vv);
+}
+
+// HyperFun's R-function intersection with its global ALPHA (default 0).
+inline double r_and(double f1, double f2, double alpha = 0) {
+  return f1 + f2 - std::sqrt(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2);
+}
+inline double r_or(double f1, double f2, double alpha = 0) {
+  return f1 + f2 + std::sqrt(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2);
+}
+
+// hfBlock: the R-intersection of (x - v)(v + d - x) along each axis.
+inline double block(V3 x, V3 vtx, double dx, double dy, double dz) {
+  double xt = (x[0] - vtx[0]) * (vtx[0] + dx - x[0]);
+  double yt = (x[1] - vtx[1]) * (vtx[1] + dy - x[1]);
+  double zt = (x[2] - vtx[2]) * (vtx[2] + dz - x[2]);
+  return r_and(r_and(xt, yt), zt);
+}
+
+// hfSuperell: 1 - (|x'/a|^(2/s2) + |y'/b|^(2/s2))^(s2/s1) - |z'/c|^(2/s1).
+inline double superell(V3 x, V3 c, double a, double b, double cc, double s1, double s2) {
+  double xp = std::pow(std::abs((x[0] - c[0]) / a), 2 / s2);
+  double yp = std::pow(std::abs((x[1] - c[1]) / b), 2 / s2);
+  double zp = std::pow(std::abs((x[2] - c[2]) / cc), 2 / s1);
+  return 1 - std::pow(xp + yp, s2 / s1) - zp;
+}
+
+}  // namespace csg::test::hf

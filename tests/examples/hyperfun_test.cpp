@@ -1,0 +1,95 @@
+// The stdlib's HyperFun library against HyperFun's own formulas: each scene
+// of examples/hyperfun/FILE.csg equals -F at random points, where F is the
+// HyperFun function (f >= 0 inside) written here from its definition, apart
+// from the .csg. Enclosures of the same scenes: enclosure_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "compiler/ir/interpreter.hpp"
+#include "tests/examples/example_files.hpp"
+#include "tests/examples/hyperfun_formulas.hpp"
+
+namespace csg::test {
+namespace {
+
+struct Case {
+  const char* file;   // under examples/hyperfun/, without .csg
+  const char* scene;
+  hf::Formula F;      // HyperFun's value (>= 0 inside)
+};
+
+using hf::V3;
+const V3 kC{0.3, -0.2, 0.4};  // the centre the scenes use
+
+const Case kCases[] = {
+    {"primitives", "sphere", [](double x, double y, double z, double) { return hf::sphere({x, y, z}, kC, 1.1); }},
+    {"primitives", "ellipsoid",
+     [](double x, double y, double z, double) { return hf::ellipsoid({x, y, z}, kC, 1.2, 0.8, 0.6); }},
+    {"primitives", "cylinder_x", [](double x, double y, double z, double) { return hf::cylinder({x, y, z}, kC, 0.7, 0); }},
+    {"primitives", "cylinder_y", [](double x, double y, double z, double) { return hf::cylinder({x, y, z}, kC, 0.7, 1); }},
+    {"primitives", "cylinder_z", [](double x, double y, double z, double) { return hf::cylinder({x, y, z}, kC, 0.7, 2); }},
+    {"primitives", "ellcylinder_x",
+     [](double x, double y, double z, double) { return hf::ell_cylinder({x, y, z}, kC, 0.9, 0.5, 0); }},
+    {"primitives", "ellcylinder_y",
+     [](double x, double y, double z, double) { return hf::ell_cylinder({x, y, z}, kC, 0.9, 0.5, 1); }},
+    {"primitives", "ellcylinder_z",
+     [](double x, double y, double z, double) { return hf::ell_cylinder({x, y, z}, kC, 0.9, 0.5, 2); }},
+    {"primitives", "cone_x", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.6, 0.6, 0); }},
+    {"primitives", "cone_y", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.6, 0.6, 1); }},
+    {"primitives", "cone_z", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.6, 0.6, 2); }},
+    {"primitives", "ellcone_x", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.7, 0.4, 0); }},
+    {"primitives", "ellcone_y", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.7, 0.4, 1); }},
+    {"primitives", "ellcone_z", [](double x, double y, double z, double) { return hf::ell_cone({x, y, z}, kC, 0.7, 0.4, 2); }},
+    {"primitives", "torus_x", [](double x, double y, double z, double) { return hf::torus({x, y, z}, kC, 0.8, 0.3, 0); }},
+    {"primitives", "torus_y", [](double x, double y, double z, double) { return hf::torus({x, y, z}, kC, 0.8, 0.3, 1); }},
+    {"primitives", "torus_z", [](double x, double y, double z, double) { return hf::torus({x, y, z}, kC, 0.8, 0.3, 2); }},
+    {"primitives", "block",
+     [](double x, double y, double z, double) { return hf::block({x, y, z}, {-0.5, -0.7, -0.2}, 1.2, 0.9, 1.1); }},
+    {"primitives", "superellipsoid",
+     [](double x, double y, double z, double) { return hf::superell({x, y, z}, kC, 1, 0.8, 0.9, 0.7, 1.3); }},
+    {"primitives", "superellipsoid_int",
+     [](double x, double y, double z, double) { return hf::superell({x, y, z}, kC, 1, 0.8, 0.9, 0.5, 0.5); }},
+};
+
+bool close(double got, double want) {
+  if (std::isinf(want) || std::isinf(got)) return got == want;
+  return std::abs(got - want) <= 1e-9 * (1 + std::abs(want));
+}
+
+class HyperFunTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HyperFunTest, IsMinusTheHyperFunFormula) {
+  const Case& k = GetParam();
+  auto c = compile_or_fail(std::string("examples/hyperfun/") + k.file + ".csg");
+  if (!c->ok()) return;
+  const ir::Function* fn = driver::select_scene(*c, k.scene);
+  ASSERT_NE(fn, nullptr) << k.scene;
+  ir::PointEvaluator<double> ev(*fn);
+  std::vector<double> params = ir::default_params(*c->module);
+  std::mt19937_64 rng(7);
+  int failures = 0;
+  for (int i = 0; i < 400 && failures < 5; ++i) {
+    double q[3];
+    for (int a = 0; a < 3; ++a)
+      q[a] = std::uniform_real_distribution<double>(fn->bounds_lo[a], fn->bounds_hi[a])(rng);
+    double t = std::uniform_real_distribution<double>(0, 3)(rng);
+    double want = -k.F(q[0], q[1], q[2], t);
+    double got = ev.eval(q[0], q[1], q[2], t, params).field;
+    if (std::isnan(want) && std::isnan(got)) continue;
+    if (!close(got, want)) {
+      ++failures;
+      ADD_FAILURE() << k.scene << " at (" << q[0] << ", " << q[1] << ", " << q[2] << ") t=" << t << ": got " << got
+                    << ", -HyperFun " << want;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, HyperFunTest, ::testing::ValuesIn(kCases), [](const auto& param_info) {
+  return std::string(param_info.param.file) + "_" + param_info.param.scene;
+});
+
+}  // namespace
+}  // namespace csg::test
