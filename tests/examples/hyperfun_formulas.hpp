@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 
 namespace csg::test::hf {
 
@@ -72,6 +73,49 @@ inline double superell(V3 x, V3 c, double a, double b, double cc, double s1, dou
   double yp = std::pow(std::abs((x[1] - c[1]) / b), 2 / s2);
   double zp = std::pow(std::abs((x[2] - c[2]) / cc), 2 / s1);
   return 1 - std::pow(xp + yp, s2 / s1) - zp;
+}
+
+inline double dist2(V3 x, V3 c) { return sq(x[0] - c[0]) + sq(x[1] - c[1]) + sq(x[2] - c[2]); }
+
+// One centre of a soft object with its coefficients.
+struct Blob {
+  V3 c;
+  double a, b;  // hfBlobby: a, b; hfMetaball: b, d (in a, b); hfSoft: d (in a)
+};
+
+// hfBlobby: sum b exp(-a r^2) - T.
+inline double blobby(V3 x, std::initializer_list<Blob> bs, double T) {
+  double f = 0;
+  for (const Blob& k : bs) f += k.b * std::exp(-k.a * dist2(x, k.c));
+  return f - T;
+}
+
+// hfMetaball: sum of b(1 - 3r^2/d^2) for r <= d/3, 1.5b(1 - r/d)^2 for r < d,
+// 0 beyond (terms with d <= 0 skipped), minus T. Blob{c, b, d}.
+inline double metaball(V3 x, std::initializer_list<Blob> bs, double T) {
+  double f = 0;
+  for (const Blob& k : bs) {
+    double b = k.a, d = k.b;
+    if (d <= 0) continue;
+    double r = std::sqrt(dist2(x, k.c)), rd = r / d;
+    if (r <= d / 3)
+      f += b * (1 - 3 * rd * rd);
+    else if (r < d)
+      f += 1.5 * b * sq(1 - rd);
+  }
+  return f - T;
+}
+
+// hfSoft: sum of 1 - 22r^2/9d^2 + 17r^4/9d^4 - 4r^6/9d^6 for r <= d, minus T.
+// Blob{c, d}.
+inline double soft(V3 x, std::initializer_list<Blob> bs, double T) {
+  double f = 0;
+  for (const Blob& k : bs) {
+    double d = k.a, r2 = dist2(x, k.c), d2 = d * d;
+    if (std::sqrt(r2) <= d)
+      f += 1 - 22 * r2 / (9 * d2) + 17 * r2 * r2 / (9 * d2 * d2) - 4 * r2 * r2 * r2 / (9 * d2 * d2 * d2);
+  }
+  return f - T;
 }
 
 }  // namespace csg::test::hf

@@ -22,7 +22,8 @@ struct Case {
 };
 
 using hf::V3;
-const V3 kC{0.3, -0.2, 0.4};  // the centre the scenes use
+const V3 kC{0.3, -0.2, 0.4};  // the centre primitives.csg uses
+const V3 kC1{-0.5, 0, 0}, kC2{0.45, 0.1, 0}, kC3{0, 0.6, -0.2};  // soft.csg's
 
 const Case kCases[] = {
     {"primitives", "sphere", [](double x, double y, double z, double) { return hf::sphere({x, y, z}, kC, 1.1); }},
@@ -52,6 +53,25 @@ const Case kCases[] = {
      [](double x, double y, double z, double) { return hf::superell({x, y, z}, kC, 1, 0.8, 0.9, 0.7, 1.3); }},
     {"primitives", "superellipsoid_int",
      [](double x, double y, double z, double) { return hf::superell({x, y, z}, kC, 1, 0.8, 0.9, 0.5, 0.5); }},
+
+    {"soft", "blobby",
+     [](double x, double y, double z, double) {
+       return hf::blobby({x, y, z}, {{kC1, 3, 1.2}, {kC2, 3, 1.2}, {kC3, 3, 1.2}}, 0.6);
+     }},
+    {"soft", "blobby_terms",
+     [](double x, double y, double z, double) { return hf::blobby({x, y, z}, {{kC1, 2, 0.7}, {kC2, 5, 1.4}}, 0.4); }},
+    {"soft", "metaball",
+     [](double x, double y, double z, double) {
+       return hf::metaball({x, y, z}, {{kC1, 1.1, 1.2}, {kC2, 1.1, 1.2}, {kC3, 1.1, 1.2}}, 0.5);
+     }},
+    {"soft", "metaball_terms",
+     [](double x, double y, double z, double) { return hf::metaball({x, y, z}, {{kC1, 0.8, 0.9}, {kC2, 1.3, 1.5}}, 0.3); }},
+    {"soft", "soft",
+     [](double x, double y, double z, double) {
+       return hf::soft({x, y, z}, {{kC1, 1.1, 0}, {kC2, 1.1, 0}, {kC3, 1.1, 0}}, 0.4);
+     }},
+    {"soft", "soft_terms",
+     [](double x, double y, double z, double) { return hf::soft({x, y, z}, {{kC1, 0.9, 0}, {kC2, 1.4, 0}}, 0.3); }},
 };
 
 bool close(double got, double want) {
