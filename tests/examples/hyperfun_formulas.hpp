@@ -51,12 +51,32 @@ inline double torus(V3 x, V3 c, double R, double r0, std::size_t axis) {
   return r0 * r0 - uu - vv - ww - R * R + 2 * R * std::sqrt(uu + vv);
 }
 
-// HyperFun's R-function intersection with its global ALPHA (default 0).
+// HyperFun's `&` and `|` with its global ALPHA in [0, 1] (default 0), as its
+// interpreter computes them; `\\` is r_and(f1, -f2).
 inline double r_and(double f1, double f2, double alpha = 0) {
-  return f1 + f2 - std::sqrt(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2);
+  return (f1 + f2 - std::sqrt(std::abs(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2))) / (1 + alpha);
 }
 inline double r_or(double f1, double f2, double alpha = 0) {
-  return f1 + f2 + std::sqrt(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2);
+  return (f1 + f2 + std::sqrt(std::abs(f1 * f1 + f2 * f2 - 2 * alpha * f1 * f2))) / (1 + alpha);
+}
+
+// hfDBlendUni / hfDBlendInt: the circular fillet of radius r in the strip
+// |f1 - f2| <= r, the root of 2d^2 + bd + c = 0; max / min outside it.
+inline double dblend_uni(double f1, double f2, double r) {
+  if (f2 <= f1 + r && f2 >= f1 - r) {
+    double b = -2 * f1 - 4 * r - 2 * f2, c = f1 * f1 + f2 * f2 + r * r + 2 * f1 * r + 2 * f2 * r;
+    double ds = b * b - 8 * c;
+    return ds >= 0 ? (-b - std::sqrt(ds)) / 4 : 0;
+  }
+  return f2 < f1 - r ? f1 : f2;
+}
+inline double dblend_int(double f1, double f2, double r) {
+  if (f2 <= f1 + r && f2 >= f1 - r) {
+    double b = -2 * f1 + 4 * r - 2 * f2, c = f1 * f1 + f2 * f2 + r * r - 2 * f1 * r - 2 * f2 * r;
+    double ds = b * b - 8 * c;
+    return ds >= 0 ? (-b + std::sqrt(ds)) / 4 : 0;
+  }
+  return f2 < f1 - r ? f2 : f1;
 }
 
 // hfBlock: the R-intersection of (x - v)(v + d - x) along each axis.

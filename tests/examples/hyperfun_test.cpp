@@ -23,6 +23,9 @@ struct Case {
 
 using hf::V3;
 const V3 kC{0.3, -0.2, 0.4};  // the centre primitives.csg uses
+// operators.csg's two spheres, as HyperFun values.
+double opA(double x, double y, double z) { return hf::sphere({x, y, z}, {-0.35, 0, 0}, 0.8); }
+double opB(double x, double y, double z) { return hf::sphere({x, y, z}, {0.4, 0.15, 0}, 0.7); }
 const V3 kC1{-0.5, 0, 0}, kC2{0.45, 0.1, 0}, kC3{0, 0.6, -0.2};  // soft.csg's
 
 const Case kCases[] = {
@@ -72,6 +75,22 @@ const Case kCases[] = {
      }},
     {"soft", "soft_terms",
      [](double x, double y, double z, double) { return hf::soft({x, y, z}, {{kC1, 0.9, 0}, {kC2, 1.4, 0}}, 0.3); }},
+
+    {"operators", "r_union", [](double x, double y, double z, double) { return hf::r_or(opA(x, y, z), opB(x, y, z)); }},
+    {"operators", "r_union_alpha",
+     [](double x, double y, double z, double) { return hf::r_or(opA(x, y, z), opB(x, y, z), 0.4); }},
+    {"operators", "r_intersection",
+     [](double x, double y, double z, double) { return hf::r_and(opA(x, y, z), opB(x, y, z)); }},
+    {"operators", "r_intersection_alpha",
+     [](double x, double y, double z, double) { return hf::r_and(opA(x, y, z), opB(x, y, z), 0.7); }},
+    {"operators", "r_difference",
+     [](double x, double y, double z, double) { return hf::r_and(opA(x, y, z), -opB(x, y, z)); }},
+    {"operators", "r_difference_alpha",
+     [](double x, double y, double z, double) { return hf::r_and(opA(x, y, z), -opB(x, y, z), 0.25); }},
+    {"operators", "fillet_union",
+     [](double x, double y, double z, double) { return hf::dblend_uni(opA(x, y, z), opB(x, y, z), 0.3); }},
+    {"operators", "fillet_intersection",
+     [](double x, double y, double z, double) { return hf::dblend_int(opA(x, y, z), opB(x, y, z), 0.3); }},
 };
 
 bool close(double got, double want) {
