@@ -138,4 +138,70 @@ inline double soft(V3 x, std::initializer_list<Blob> bs, double T) {
   return f - T;
 }
 
+// Space maps: HyperFun changes the point in place (inverse mapping) before
+// the object is evaluated there.
+
+// hfTwistX/Y/Z: t = (w - w1)/(w2 - w1), theta = (1 - t) theta1 + t theta2;
+// (u, v) -> (u cos + v sin, -u sin + v cos) for the pairs (y, z), (z, x), (x, y).
+inline V3 twist(V3 x, std::size_t axis, double w1, double w2, double theta1, double theta2) {
+  double t = (x[axis] - w1) / (w2 - w1), th = (1 - t) * theta1 + t * theta2;
+  std::size_t u = (axis + 1) % 3, v = (axis + 2) % 3;
+  double ct = std::cos(th), st = std::sin(th);
+  double ur = x[u] * ct + x[v] * st, vr = -x[u] * st + x[v] * ct;
+  x[u] = ur;
+  x[v] = vr;
+  return x;
+}
+
+// hfTaperX/Y/Z: scale s1 below w1, s2 above w2, linear between; |scale| <
+// EPS = 1e-6 taken as 1; the two other coordinates divided by it.
+inline V3 taper(V3 x, std::size_t axis, double w1, double w2, double s1, double s2) {
+  double scale;
+  if (x[axis] < w1)
+    scale = s1;
+  else if (x[axis] > w2)
+    scale = s2;
+  else {
+    double t = (x[axis] - w1) / (w2 - w1);
+    scale = (1 - t) * s1 + t * s2;
+  }
+  if (std::abs(scale) < 1e-6) scale = 1;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (k != axis) x[k] /= scale;
+  return x;
+}
+
+// hfStretch3D: x' = x0 + (x - x0) / s per axis.
+inline V3 stretch(V3 x, V3 x0, V3 s) {
+  for (std::size_t k = 0; k < 3; ++k) x[k] = x0[k] + (x[k] - x0[k]) / s[k];
+  return x;
+}
+
+// hfSpaceMapExp / hfSpaceMapCubic with one source/target pair.
+inline V3 space_map(V3 x, V3 from, V3 to, V3 b, bool cubic) {
+  V3 dt;
+  double sum = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    dt[k] = to[k] - from[k];
+    sum += sq((x[k] - to[k]) / (b[k] * (1.0 + std::sqrt(dt[k] * dt[k]))));
+  }
+  double w;
+  if (!cubic) {
+    w = std::exp(-sum);
+  } else {
+    double r = std::sqrt(sum);
+    if (r > 1) return x;
+    w = (1 - r) * (1 - r) * (1 - r) / (1 + r);
+  }
+  for (std::size_t k = 0; k < 3; ++k) x[k] -= w * dt[k];
+  return x;
+}
+
+// hfFMapBlob with one centre: F - F0 / (1 + r^2/sigma^2) (skipped for
+// sigma <= EPS), F0 the object's value at the centre.
+inline double fmap_blob(V3 x, double F, V3 c, double F0, double sigma) {
+  if (sigma <= 1e-6) return F;
+  return F - F0 / (1 + dist2(x, c) / (sigma * sigma));
+}
+
 }  // namespace csg::test::hf

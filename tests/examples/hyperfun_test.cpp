@@ -26,6 +26,9 @@ const V3 kC{0.3, -0.2, 0.4};  // the centre primitives.csg uses
 // operators.csg's two spheres, as HyperFun values.
 double opA(double x, double y, double z) { return hf::sphere({x, y, z}, {-0.35, 0, 0}, 0.8); }
 double opB(double x, double y, double z) { return hf::sphere({x, y, z}, {0.4, 0.15, 0}, 0.7); }
+// space_maps.csg's block and sphere.
+double smBox(V3 q) { return hf::block(q, {-0.6, -0.3, -0.9}, 1.2, 0.6, 1.8); }
+double smBall(V3 q) { return hf::sphere(q, {0.1, 0, 0}, 0.8); }
 const V3 kC1{-0.5, 0, 0}, kC2{0.45, 0.1, 0}, kC3{0, 0.6, -0.2};  // soft.csg's
 
 const Case kCases[] = {
@@ -91,6 +94,32 @@ const Case kCases[] = {
      [](double x, double y, double z, double) { return hf::dblend_uni(opA(x, y, z), opB(x, y, z), 0.3); }},
     {"operators", "fillet_intersection",
      [](double x, double y, double z, double) { return hf::dblend_int(opA(x, y, z), opB(x, y, z), 0.3); }},
+
+    {"space_maps", "twist_x",
+     [](double x, double y, double z, double) { return smBox(hf::twist({x, y, z}, 0, -0.5, 0.8, -0.3, 1.2)); }},
+    {"space_maps", "twist_y",
+     [](double x, double y, double z, double) { return smBox(hf::twist({x, y, z}, 1, -0.5, 0.8, -0.3, 1.2)); }},
+    {"space_maps", "twist_z",
+     [](double x, double y, double z, double) { return smBox(hf::twist({x, y, z}, 2, -0.5, 0.8, -0.3, 1.2)); }},
+    {"space_maps", "taper_x",
+     [](double x, double y, double z, double) { return smBox(hf::taper({x, y, z}, 0, -0.4, 0.6, 0.5, 1.5)); }},
+    {"space_maps", "taper_y",
+     [](double x, double y, double z, double) { return smBox(hf::taper({x, y, z}, 1, -0.4, 0.6, 0.5, 1.5)); }},
+    {"space_maps", "taper_z",
+     [](double x, double y, double z, double) { return smBox(hf::taper({x, y, z}, 2, -0.4, 0.6, 0.5, 1.5)); }},
+    {"space_maps", "stretch",
+     [](double x, double y, double z, double) { return smBall(hf::stretch({x, y, z}, {0.2, -0.1, 0.3}, {1.4, 0.7, 1.1})); }},
+    {"space_maps", "space_map_exp",
+     [](double x, double y, double z, double) {
+       return smBall(hf::space_map({x, y, z}, {0.8, 0, 0}, {1.2, 0.2, 0.1}, {0.3, 0.4, 0.5}, false));
+     }},
+    {"space_maps", "space_map_cubic",
+     [](double x, double y, double z, double) {
+       return smBall(hf::space_map({x, y, z}, {0.8, 0, 0}, {1.2, 0.2, 0.1}, {0.5, 0.6, 0.7}, true));
+     }},
+    // csgc's f0 = 0.5 at the centre is HyperFun's F0 = -0.5.
+    {"space_maps", "fmap_blob",
+     [](double x, double y, double z, double) { return hf::fmap_blob({x, y, z}, smBall({x, y, z}), {1.1, 0.3, 0}, -0.5, 0.4); }},
 };
 
 bool close(double got, double want) {
