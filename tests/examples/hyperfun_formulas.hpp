@@ -138,6 +138,23 @@ inline double soft(V3 x, std::initializer_list<Blob> bs, double T) {
   return f - T;
 }
 
+// hfConvPoint, one point: 1 / (1 + S^2 r^2)^2 - T.
+inline double conv_point(V3 x, V3 c, double S, double T) { return 1 / sq(1 + S * S * dist2(x, c)) - T; }
+
+// hfConvLine's term for one segment, as its source computes it (p, q from
+// |d|^2 - xx^2 and |d|^2 + l^2 - 2 l xx).
+inline double conv_line_term(V3 x, V3 b, V3 e, double S) {
+  double l = std::sqrt(dist2(e, b));
+  double ax = (e[0] - b[0]) / l, ay = (e[1] - b[1]) / l, az = (e[2] - b[2]) / l;
+  double dx = x[0] - b[0], dy = x[1] - b[1], dz = x[2] - b[2];
+  double xx = dx * ax + dy * ay + dz * az;
+  double d2 = dx * dx + dy * dy + dz * dz;
+  double p = std::sqrt(1 + S * S * (d2 - xx * xx));
+  double q = std::sqrt(1 + S * S * (d2 + l * l - 2 * l * xx));
+  return xx / (2 * p * p * (p * p + S * S * xx * xx)) + (l - xx) / (2 * p * p * q * q) +
+         (std::atan(S * xx / p) + std::atan(S * (l - xx) / p)) / (2 * S * p * p * p);
+}
+
 // Space maps: HyperFun changes the point in place (inverse mapping) before
 // the object is evaluated there.
 

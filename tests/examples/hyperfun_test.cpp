@@ -120,6 +120,18 @@ const Case kCases[] = {
     // csgc's f0 = 0.5 at the centre is HyperFun's F0 = -0.5.
     {"space_maps", "fmap_blob",
      [](double x, double y, double z, double) { return hf::fmap_blob({x, y, z}, smBall({x, y, z}), {1.1, 0.3, 0}, -0.5, 0.4); }},
+
+    {"convolution", "conv_point",
+     [](double x, double y, double z, double) { return hf::conv_point({x, y, z}, {0.2, -0.1, 0.3}, 1.7, 0.3); }},
+    {"convolution", "conv_line",
+     [](double x, double y, double z, double) {
+       return hf::conv_line_term({x, y, z}, {-0.8, -0.2, 0.1}, {0.7, 0.4, -0.3}, 2.5) - 0.4;
+     }},
+    {"convolution", "conv_sum",
+     [](double x, double y, double z, double) {
+       return hf::conv_line_term({x, y, z}, {-0.8, 0, 0}, {0.8, 0, 0}, 3) + hf::conv_point({x, y, z}, {0, 0.7, 0}, 2, 0) -
+              0.5;
+     }},
 };
 
 bool close(double got, double want) {
