@@ -155,6 +155,16 @@ inline double conv_line_term(V3 x, V3 b, V3 e, double S) {
          (std::atan(S * xx / p) + std::atan(S * (l - xx) / p)) / (2 * S * p * p * p);
 }
 
+// hfNoiseG: the Gardner series product Serx Sery Serz.
+inline double noise_g(V3 x, double amp, double freq, double phase) {
+  double sx = std::sin(freq * x[0]), sy = std::sin(freq * x[1]), sz = std::sin(freq * x[2]);
+  double a1d = amp / 1.17;
+  double serx = amp * sx + a1d * std::sin(freq * x[0] / 1.35 + phase * sz);
+  double sery = amp * sy + a1d * std::sin(freq * x[1] / 1.35 + phase * sx);
+  double serz = amp * sz + a1d * std::sin(freq * x[2] / 1.35 + phase * sy);
+  return serx * sery * serz;
+}
+
 // Space maps: HyperFun changes the point in place (inverse mapping) before
 // the object is evaluated there.
 

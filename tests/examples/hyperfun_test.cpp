@@ -132,6 +132,15 @@ const Case kCases[] = {
        return hf::conv_line_term({x, y, z}, {-0.8, 0, 0}, {0.8, 0, 0}, 3) + hf::conv_point({x, y, z}, {0, 0.7, 0}, 2, 0) -
               0.5;
      }},
+    // HyperFun adds the noise to a field: F + a N is f - a N' here.
+    {"noise", "noise",
+     [](double x, double y, double z, double) {
+       return hf::sphere({x, y, z}, {0, 0, 0}, 1.2) + 0.1 * hf::noise_g({x, y, z}, 2.5, 0.7, 1.4);
+     }},
+    {"noise", "noise_params",
+     [](double x, double y, double z, double) {
+       return hf::sphere({x, y, z}, {0, 0, 0}, 1.2) + 0.05 * hf::noise_g({x, y, z}, 1.5, 3, 0.8);
+     }},
 };
 
 bool close(double got, double want) {
