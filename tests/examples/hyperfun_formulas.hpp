@@ -155,6 +155,56 @@ inline double conv_line_term(V3 x, V3 b, V3 e, double S) {
          (std::atan(S * xx / p) + std::atan(S * (l - xx) / p)) / (2 * S * p * p * p);
 }
 
+// hfConvTriangle's term for one triangle, following its source's steps:
+// rename so that a1 a2 is the longest edge, b the foot of the altitude from
+// a3, then the closed form in u, v, h, a1, a2.
+inline double conv_triangle_term(V3 x, V3 a1, V3 a2, V3 a3, double S) {
+  auto len = [](V3 p, V3 q) { return std::sqrt(dist2(p, q)); };
+  double l0 = len(a2, a1), l1 = len(a3, a2), l2 = len(a1, a3);
+  if (l1 >= l2 && l1 > l0) {
+    V3 t = a1;
+    a1 = a2;
+    a2 = a3;
+    a3 = t;
+  } else if (l2 >= l1 && l2 > l0) {
+    V3 t = a1;
+    a1 = a3;
+    a3 = a2;
+    a2 = t;
+  }
+  l0 = len(a2, a1);
+  V3 a21, a13, b, d, uu, vv;
+  for (std::size_t k = 0; k < 3; ++k) {
+    a21[k] = a2[k] - a1[k];
+    a13[k] = a1[k] - a3[k];
+  }
+  double t = -(a21[0] * a13[0] + a21[1] * a13[1] + a21[2] * a13[2]) / sq(l0);
+  for (std::size_t k = 0; k < 3; ++k) {
+    b[k] = a1[k] + t * a21[k];
+    d[k] = x[k] - b[k];
+  }
+  double ul = len(a2, b), vl = len(a3, b);
+  for (std::size_t k = 0; k < 3; ++k) {
+    uu[k] = (a2[k] - b[k]) / ul;
+    vv[k] = (a3[k] - b[k]) / vl;
+  }
+  double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  double u = d[0] * uu[0] + d[1] * uu[1] + d[2] * uu[2];
+  double v = d[0] * vv[0] + d[1] * vv[1] + d[2] * vv[2];
+  double h = len(a3, b), e1 = len(a1, b), e2 = len(a2, b);
+  double g = v - h, m = e2 * g + u * h, k = u * h - e1 * g;
+  double C2 = 1.0 / sq(S) + d2 - sq(u), C = std::sqrt(C2);
+  double q = C2 - sq(v), w = C2 - 2.0 * v * h + sq(h);
+  double A = std::sqrt(sq(e1) * w + sq(h) * (q + sq(u)) - 2.0 * e1 * h * u * g);
+  double B = std::sqrt(sq(e2) * w + sq(h) * (q + sq(u)) + 2.0 * e2 * h * u * g);
+  double n1 = e1 + u, n2 = e2 - u, n3 = e1 * n1 + v * h, n4 = -e1 * u - g * h, n5 = -e2 * n2 - v * h,
+         n6 = -e2 * u + g * h;
+  double arc1 = k * (std::atan(n3 / A) + std::atan(n4 / A)) / A;
+  double arc2 = m * (std::atan(n5 / B) + std::atan(n6 / B)) / B;
+  double arc3 = v * (std::atan(n1 / C) + std::atan(n2 / C)) / C;
+  return (arc1 + arc2 + arc3) / (2.0 * q * S);
+}
+
 // hfNoiseG: the Gardner series product Serx Sery Serz.
 inline double noise_g(V3 x, double amp, double freq, double phase) {
   double sx = std::sin(freq * x[0]), sy = std::sin(freq * x[1]), sz = std::sin(freq * x[2]);

@@ -132,6 +132,18 @@ const Case kCases[] = {
        return hf::conv_line_term({x, y, z}, {-0.8, 0, 0}, {0.8, 0, 0}, 3) + hf::conv_point({x, y, z}, {0, 0.7, 0}, 2, 0) -
               0.5;
      }},
+    {"convolution", "conv_triangle",
+     [](double x, double y, double z, double) {
+       return hf::conv_triangle_term({x, y, z}, {-0.7, -0.5, 0}, {0.8, -0.3, 0.2}, {0.1, 0.7, -0.1}, 3) - 0.5;
+     }},
+    {"convolution", "conv_triangle_long_23",
+     [](double x, double y, double z, double) {
+       return hf::conv_triangle_term({x, y, z}, {0.1, 0.6, 0.1}, {-0.9, -0.4, 0}, {0.9, -0.3, -0.2}, 2.5) - 0.4;
+     }},
+    {"convolution", "conv_triangle_long_31",
+     [](double x, double y, double z, double) {
+       return hf::conv_triangle_term({x, y, z}, {0.9, -0.3, -0.2}, {0.1, 0.6, 0.1}, {-0.9, -0.4, 0}, 2.5) - 0.4;
+     }},
     // HyperFun adds the noise to a field: F + a N is f - a N' here.
     {"noise", "noise",
      [](double x, double y, double z, double) {
@@ -147,6 +159,9 @@ bool close(double got, double want) {
   if (std::isinf(want) || std::isinf(got)) return got == want;
   return std::abs(got - want) <= 1e-9 * (1 + std::abs(want));
 }
+
+// Test names show the scene, not the parameter's bytes.
+void PrintTo(const Case& k, std::ostream* os) { *os << k.file << "/" << k.scene; }
 
 class HyperFunTest : public ::testing::TestWithParam<Case> {};
 
