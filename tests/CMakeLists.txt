@@ -1,5 +1,6 @@
 # Test suites, one directory each; ctest labels follow the directory names.
-set(CSG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (reference, ia-vectors)")
+# Test data lives in the repository: the suites need nothing beside the checkout.
+set(CSG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(unit)

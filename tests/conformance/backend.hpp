@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ void require_available(const Backend& b);
 
 // Renders once per (backend, key) in this process; key must identify the job.
 const Rendered& cached_render(const Backend& b, const std::string& key, const render::RenderJob& job);
+
+// Readable ctest names (gtest would print the pointer).
+inline void PrintTo(const Backend* b, std::ostream* os) { *os << b->name; }
 
 struct BackendName {
   std::string operator()(const ::testing::TestParamInfo<const Backend*>& info) const { return info.param->name; }

@@ -3,6 +3,7 @@
 // IR, the jobs that frame them, and exact ray intersections to test against.
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct ExampleScene {
   render::Effects effects;
   std::string id() const;  // a gtest-safe name
 };
+inline void PrintTo(const ExampleScene& e, std::ostream* os) { *os << e.id(); }  // readable ctest names
 std::vector<ExampleScene> example_scenes();
 std::vector<ExampleScene> paper_main_scenes();  // examples/paper/*.csg, scene main
 

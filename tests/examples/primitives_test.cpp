@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <ostream>
 #include <random>
 
 #include "compiler/ir/interpreter.hpp"
@@ -21,6 +22,8 @@ struct Primitive {
   const char* name;
   Formula f;
 };
+// Readable ctest names (gtest would print the object's bytes).
+void PrintTo(const Primitive& p, std::ostream* os) { *os << p.name; }
 
 const Primitive kPrimitives[] = {
     {"sphere", [](double x, double y, double z) { return sq(x) + sq(y) + sq(z) - 1; }},

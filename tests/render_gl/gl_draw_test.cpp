@@ -9,11 +9,16 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <ostream>
 
 #include "runtime/render/camera.hpp"
 #include "tests/render_gl/test_shaders.hpp"
 
 namespace csg::render::gl {
+
+// Readable ctest names (gtest would print the enum's number).
+void PrintTo(GlApi api, std::ostream* os) { *os << gl_api_name(api); }
+
 namespace {
 
 using testing::kFullScreenVertex;

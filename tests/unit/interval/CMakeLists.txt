@@ -1,11 +1,7 @@
 # Interval library tests (csg/interval.hpp, csg/interval_simd.hpp).
-# The IEEE 1788 vectors live in shared/ia-vectors beside the checkout; a
-# missing directory makes test_interval fail, not skip.
-if(DEFINED CSG_SHARED_DIR)
-  set(csg_ia_vectors_dir "${CSG_SHARED_DIR}/ia-vectors")
-else()
-  set(csg_ia_vectors_dir "${PROJECT_SOURCE_DIR}/../shared/ia-vectors")
-endif()
+# The IEEE 1788 vectors are vendored in tests/data/ia-vectors (origin and
+# license beside them); a missing directory makes test_interval fail, not skip.
+set(csg_ia_vectors_dir "${CSG_TEST_DATA_DIR}/ia-vectors")
 
 add_executable(test_interval
   test_vectors.cpp test_random.cpp test_properties.cpp test_extremes.cpp)

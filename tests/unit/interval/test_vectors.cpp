@@ -15,7 +15,7 @@
 #include "ia_test_support.hpp"
 
 #ifndef CSG_IA_VECTORS_DIR
-#error "CSG_IA_VECTORS_DIR must name the shared/ia-vectors directory"
+#error "CSG_IA_VECTORS_DIR must name the tests/data/ia-vectors directory"
 #endif
 
 namespace {
@@ -102,7 +102,7 @@ struct Count {
 
 template <class T> std::map<std::string, Count> run_file(const std::string& file) {
   std::ifstream in(file);
-  EXPECT_TRUE(in.good()) << "cannot open " << file << " (expected shared/ beside the checkout)";
+  EXPECT_TRUE(in.good()) << "cannot open " << file << " (the vendored tests/data/ia-vectors)";
   const auto table = ops<T>();
   std::map<std::string, Count> counts;
   std::string line;
