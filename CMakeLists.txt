@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/CsgWarnings.cmake)
 include(cmake/CsgEmbed.cmake)
+include(cmake/CsgWall.cmake)
 
 find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -21,6 +22,7 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(tools)
+csg_check_runtime_wall()  # runtime/ never links compiler/ (cmake/CsgWall.cmake)
 
 if(CSG_BUILD_TESTS)
   enable_testing()

@@ -33,6 +33,12 @@ add_test(NAME malformed_generated
                  $<TARGET_FILE:csgc> ${csg_generated_dir} ${csg_malformed_limit} --min-rows 3)
 set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_large LABELS malformed)
 
+# The runtime wall: nothing under runtime/ includes a compiler header
+# (cmake/CsgWall.cmake checks the link dependencies at configure time).
+add_test(NAME runtime_wall COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_wall.py
+                                   ${PROJECT_SOURCE_DIR})
+set_tests_properties(runtime_wall PROPERTIES LABELS layout)
+
 # The command line as scripts use it: exit codes, formats, batch queries.
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
                           $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})

@@ -27,7 +27,7 @@ TEST_P(Agreement, GlslMatchesTheReference) {
   require_available(glsl_backend());
   Scene s = compile_example(ex.file, ex.scene);
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, kSize);
+  driver::SceneJob job = job_for(s, kSize);
   job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
   const image::Image& g = cached_render(glsl_backend(), "example|" + ex.id(), job).img;
   const image::Image& r = cached_render(reference_backend(), "example|" + ex.id(), job).img;

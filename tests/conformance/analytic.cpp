@@ -16,7 +16,7 @@ namespace csg::conformance {
 //   precedes the root by at most eps spread / |f'| (convexity) and ends
 //   after it by at most eps / 2; plus rounding: 16 u (float) of the
 //   coordinates scaled the same way, and the float depth channel (2^-24 t).
-AnalyticReport check_quadric(const Backend& b, const Rendered& r, const render::RenderJob& job, const Quadric& q,
+AnalyticReport check_quadric(const Backend& b, const Rendered& r, const driver::SceneJob& job, const Quadric& q,
                              double pos_slop, double normal_cos) {
   AnalyticReport rep;
   const image::Image& img = r.img;

@@ -12,7 +12,7 @@ struct AnalyticReport {
 
 // pos_slop: how far (scene units) the backend's own ray and coordinates may
 // sit from the exact ones (float rounding of the eye at 1e4, say).
-AnalyticReport check_quadric(const Backend& b, const Rendered& r, const render::RenderJob& job, const Quadric& q,
+AnalyticReport check_quadric(const Backend& b, const Rendered& r, const driver::SceneJob& job, const Quadric& q,
                              double pos_slop, double normal_cos);
 
 }  // namespace csg::conformance

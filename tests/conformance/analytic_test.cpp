@@ -33,7 +33,7 @@ TEST_P(Analytic, QuadricsMatchExactIntersections) {
       SCOPED_TRACE(std::string(c.name) + " eps " + std::to_string(eps));
       Scene s = compile_text(c.text);
       ASSERT_NE(s.fn, nullptr);
-      const render::RenderJob job = job_for(s, kSize, eps);
+      const driver::SceneJob job = job_for(s, kSize, eps);
       const Rendered r = b.render(job);
       // Normals are stored as float (cos 1 - 1e-6). Float normals: central differences of f in float over h = 2^-12 extent
       // lose ~2^-24 |f| / h relative: under 0.3 degree (cos 1 - 1e-5).

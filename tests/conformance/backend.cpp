@@ -1,53 +1,58 @@
 #include "tests/conformance/backend.hpp"
 
 #include <map>
-
-#include "runtime/render/osmesa/glsl_renderer.hpp"
-#include "runtime/render/reference/render_reference.hpp"
+#include <memory>
+#include <sstream>
 
 namespace csg::conformance {
 namespace {
 
-Rendered render_ref(const render::RenderJob& job) {
-  render::RenderStats st;
-  Rendered r;
-  r.img = render::render_reference(job, &st);
-  r.capped = st.capped_primary;
-  return r;
+const std::vector<Backend>& backends() {
+  static const std::vector<Backend> all = [] {
+    std::vector<Backend> v;
+    for (const driver::Renderer& r : driver::renderers())
+      v.push_back({&r, r.name, r.single_precision, r.unit_roundoff, r.trig_abs});
+    return v;
+  }();
+  return all;
 }
 
-Rendered render_gl(const render::RenderJob& job) {
-  render::GlRenderStats st;
-  Rendered r;
-  r.img = render::render_glsl(job, &st);
-  r.capped = st.capped_rays;  // o_steps < 0
-  return r;
+const Backend& named(const std::string& name) {
+  for (const Backend& b : backends())
+    if (name == b.name) return b;
+  throw std::out_of_range("no renderer '" + name + "' in the registry");
 }
 
 }  // namespace
 
-const Backend& reference_backend() {
-  static const Backend b{"reference", false, 0x1p-53, 0, render_ref};
-  return b;
+Rendered Backend::render(const driver::SceneJob& job) const {
+  std::ostringstream err;
+  auto frame = renderer->render(job, {}, err);
+  if (!frame) {
+    ADD_FAILURE() << name << ": " << err.str();
+    return {};
+  }
+  return {std::move(frame->image), frame->capped_rays};
 }
 
-const Backend& glsl_backend() {
-  static const Backend b{"glsl", true, 0x1p-24, 0x1p-11, render_gl};
-  return b;
-}
+const Backend& reference_backend() { return named("reference"); }
+const Backend& glsl_backend() { return named("glsl"); }
 
 const std::vector<const Backend*>& all_backends() {
-  static const std::vector<const Backend*> all{&reference_backend(), &glsl_backend()};
+  static const std::vector<const Backend*> all = [] {
+    std::vector<const Backend*> v;
+    for (const Backend& b : backends()) v.push_back(&b);
+    return v;
+  }();
   return all;
 }
 
 void require_available(const Backend& b) {
-  if (&b != &glsl_backend()) return;
   std::string why;
-  ASSERT_TRUE(render::osmesa_available(&why)) << "OSMesa GL 4.5 core context unavailable: " << why;
+  ASSERT_TRUE(b.renderer->available({}, &why)) << b.name << ": " << why;
 }
 
-const Rendered& cached_render(const Backend& b, const std::string& key, const render::RenderJob& job) {
+const Rendered& cached_render(const Backend& b, const std::string& key, const driver::SceneJob& job) {
   static std::map<std::string, Rendered> cache;
   const std::string k = std::string(b.name) + "|" + key;
   auto it = cache.find(k);

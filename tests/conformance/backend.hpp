@@ -1,6 +1,7 @@
 #pragma once
-// The render backends behind one interface, so every conformance case is
-// written once and instantiated for each (fidget style).
+// The render backends as the suite sees them: one per entry of the driver's
+// renderer registry (compiler/driver/renderers.hpp), so every conformance
+// case is written once and runs on every renderer the product has.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -8,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "compiler/driver/renderers.hpp"
 #include "runtime/image/image.hpp"
-#include "runtime/render/render_job.hpp"
 
 namespace csg::conformance {
 
@@ -19,24 +20,26 @@ struct Rendered {
 };
 
 struct Backend {
+  const driver::Renderer* renderer;
   const char* name;
-  // Precision traits. unit_roundoff: of the arithmetic the bisection runs in.
+  // Precision traits (the registry's). unit_roundoff: of the arithmetic the bisection runs in.
   bool single_precision;
   double unit_roundoff;
   // Absolute error allowed on one sin/cos (docs/glsl-backend.md: 2^-11 on the GPU).
   double trig_abs;
-  Rendered (*render)(const render::RenderJob& job);
+  // Fails the test (and gives an empty image) when the renderer reports an error.
+  Rendered render(const driver::SceneJob& job) const;
 };
 
 const Backend& reference_backend();
 const Backend& glsl_backend();
-const std::vector<const Backend*>& all_backends();
+const std::vector<const Backend*>& all_backends();  // the registry, in its order
 
 // Fails the test (never skips) when the backend cannot run here.
 void require_available(const Backend& b);
 
 // Renders once per (backend, key) in this process; key must identify the job.
-const Rendered& cached_render(const Backend& b, const std::string& key, const render::RenderJob& job);
+const Rendered& cached_render(const Backend& b, const std::string& key, const driver::SceneJob& job);
 
 // Readable ctest names (gtest would print the pointer).
 inline void PrintTo(const Backend* b, std::ostream* os) { *os << b->name; }

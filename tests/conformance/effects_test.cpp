@@ -18,8 +18,8 @@ scene main bounds(vec3(-2, -1.2, -2), vec3(2, 1.6, 2)) =
   | paint(shape { y + 1 }, chalk);
 )";
 
-render::RenderJob effects_job(const Scene& s, render::Effects fx) {
-  render::RenderJob job = job_for(s, kSize);
+driver::SceneJob effects_job(const Scene& s, render::Effects fx) {
+  driver::SceneJob job = job_for(s, kSize);
   job.camera = render::Camera{{1.5, 1.6, 4.2}, {0, -0.3, 0}, {0, 1, 0}, 45};
   job.effects = fx;
   return job;
@@ -56,7 +56,7 @@ TEST(EffectsAgree, ColorsMatchAcrossBackends) {
   Scene s = compile_text(kScene);
   ASSERT_NE(s.fn, nullptr);
   for (bool shadows : {false, true}) {
-    const render::RenderJob job = effects_job(s, {shadows, 0, 0});
+    const driver::SceneJob job = effects_job(s, {shadows, 0, 0});
     const image::CompareStats st =
         image::compare(reference_backend().render(job).img, glsl_backend().render(job).img).stats;
     std::printf("COLOR shadows %d rmse %.3g mask %zu both %zu\n", shadows, st.color_rmse, st.mask_mismatches, st.both_hit);

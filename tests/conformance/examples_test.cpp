@@ -22,7 +22,7 @@ TEST_P(ExampleRenders, KeepTheImageContract) {
   require_available(b);
   Scene s = compile_example(ex.file, ex.scene);
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, kSize);
+  driver::SceneJob job = job_for(s, kSize);
   job.effects = ex.effects;
   const Rendered& r = cached_render(b, "example|" + ex.id(), job);
   const image::Image& img = r.img;

@@ -30,7 +30,7 @@ void expect_no_nan(const image::Image& img) {
 void between_boxes(const Backend& b, const char* text, Vec3 ilo, Vec3 ihi, Vec3 olo, Vec3 ohi) {
   Scene s = compile_text(text);
   ASSERT_NE(s.fn, nullptr);
-  const render::RenderJob job = job_for(s, kSize);
+  const driver::SceneJob job = job_for(s, kSize);
   const Rendered r = b.render(job);
   expect_no_nan(r.img);
   EXPECT_EQ(r.capped, 0);
@@ -79,7 +79,7 @@ TEST_P(Extremes, SceneFarFromTheOrigin) {
       "import primitives; import transforms;\n"
       "scene main bounds(vec3(9998.5, -1.5, -1.5), vec3(10001.5, 1.5, 1.5)) = translate(sphere(r: 1), vec3(10000, 0, 0));");
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, kSize);
+  driver::SceneJob job = job_for(s, kSize);
   job.camera = render::Camera{{10000.4, 1.1, 3.2}, {10000, 0, 0}, {0, 1, 0}, 45};
   const Rendered r = b().render(job);
   expect_no_nan(r.img);
@@ -104,7 +104,7 @@ TEST_P(Extremes, ThinSlabIsHitByEveryCrossingRay) {
   Scene s = compile_text("scene main bounds(vec3(-1), vec3(1)) = abs(z) - 0.00005;");
   ASSERT_NE(s.fn, nullptr);
   for (double eps : {0x1p-8, 0x1p-20}) {
-    render::RenderJob job = job_for(s, kSize, eps);
+    driver::SceneJob job = job_for(s, kSize, eps);
     job.camera = render::Camera{{0.4, 0.3, 2.5}, {0, 0, 0}, {0, 1, 0}, 50};
     const Rendered r = b().render(job);
     expect_no_nan(r.img);
@@ -134,7 +134,7 @@ TEST_P(Extremes, ThinSlabIsHitByEveryCrossingRay) {
 TEST_P(Extremes, CameraInsideSeesTheFarSide) {
   Scene s = compile_text("scene main bounds(vec3(-2), vec3(2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, 16);
+  driver::SceneJob job = job_for(s, 16);
   job.camera = render::Camera{{0.2, 0.1, 0}, {0.2, 0.1, 1}, {0, 1, 0}, 60};
   const Rendered r = b().render(job);
   const render::CameraFrame frame = render::camera_frame(job.camera);
@@ -165,7 +165,7 @@ TEST_P(Extremes, RaysParallelToTheAxes) {
                                  {{3, 0, 0}, {0, 0, 0}, {0, 1, 0}, 30},
                                  {{0, -3, 0}, {0, 0, 0}, {0, 0, 1}, 30}};
   for (const render::Camera& cam : cams) {
-    render::RenderJob job = job_for(s, n);
+    driver::SceneJob job = job_for(s, n);
     job.camera = cam;
     const Rendered r = b().render(job);
     expect_no_nan(r.img);
@@ -198,7 +198,7 @@ TEST_P(Extremes, EpsilonSweepConvergesAndTerminates) {
   const Quadric q{{1, 1, 1}, {0, 0, 0}, 1};
   std::vector<double> worst;
   for (int e = 4; e <= 24; e += 4) {
-    const render::RenderJob job = job_for(s, 24, std::ldexp(1.0, -e));
+    const driver::SceneJob job = job_for(s, 24, std::ldexp(1.0, -e));
     const Rendered r = b().render(job);
     EXPECT_EQ(r.capped, 0) << "eps 2^-" << e << ": the can't-split rule ends every ray";
     const AnalyticReport rep = check_quadric(b(), r, job, q, b().single_precision ? 0x1p-20 : 0, 1 - 1e-3);
@@ -224,7 +224,7 @@ TEST_P(Extremes, EpsilonSweepConvergesAndTerminates) {
 TEST_P(Extremes, StepCapGivesConservativeHits) {
   Scene s = compile_text("scene main bounds(vec3(-1.2), vec3(1.2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, 16);
+  driver::SceneJob job = job_for(s, 16);
   const render::CameraFrame frame = render::camera_frame(job.camera);
   const Rendered full = b().render(job);
   // One step: the whole span is evaluated once; where it may hold 0 the cap

@@ -15,7 +15,7 @@ int trig_ops(const ir::Function& fn) {
   return n;
 }
 
-FieldProbe::FieldProbe(const render::RenderJob& job, const Backend& hitter)
+FieldProbe::FieldProbe(const driver::SceneJob& job, const Backend& hitter)
     : job_(job), box_(*job.scene), point_(*job.scene) {
   for (const ir::ParamInfo& p : job.module->params) params_.push_back(p.default_value);
   for (std::size_t i = 0; i < job.params.size() && i < params_.size(); ++i) params_[i] = job.params[i];

@@ -5,14 +5,14 @@
 #include <vector>
 
 #include "compiler/ir/interpreter.hpp"
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
 #include "tests/conformance/backend.hpp"
 
 namespace csg::conformance {
 
 class FieldProbe {
  public:
-  FieldProbe(const render::RenderJob& job, const Backend& hitter);
+  FieldProbe(const driver::SceneJob& job, const Backend& hitter);
   // The natural interval extension over the ray segment [a, b] may hold 0,
   // widened by the hitting backend's absolute error on trig (value space).
   bool may_hold_zero(const render::Ray& r, double a, double b);
@@ -30,7 +30,7 @@ class FieldProbe {
   double rounding_margin(const render::Ray& r, double t);
 
  private:
-  const render::RenderJob& job_;
+  const driver::SceneJob& job_;
   std::vector<double> params_;
   ir::BoxEvaluator<double> box_;
   ir::PointEvaluator<double> point_;

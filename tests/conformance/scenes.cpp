@@ -88,12 +88,8 @@ std::vector<ExampleScene> paper_main_scenes() {
   return out;
 }
 
-render::RenderJob job_for(const Scene& s, int size, double eps) {
-  render::RenderJob job;
-  job.module = &s.module();
-  job.scene = s.fn;
-  job.width = job.height = size;
-  job.camera = render::default_camera(s.fn->bounds_lo, s.fn->bounds_hi, size, size);
+driver::SceneJob job_for(const Scene& s, int size, double eps) {
+  driver::SceneJob job = driver::scene_job(s.module(), *s.fn, size, size);
   job.eps = eps;
   return job;
 }

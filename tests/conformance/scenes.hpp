@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/render_setup.hpp"
 #include "runtime/render/reference/ray_cast.hpp"
-#include "runtime/render/render_job.hpp"
+#include "runtime/render/core/render_job.hpp"
 
 namespace csg::conformance {
 
@@ -35,7 +36,7 @@ inline void PrintTo(const ExampleScene& e, std::ostream* os) { *os << e.id(); } 
 std::vector<ExampleScene> example_scenes();
 std::vector<ExampleScene> paper_main_scenes();  // examples/paper/*.csg, scene main
 
-render::RenderJob job_for(const Scene& s, int size, double eps = 0x1p-16);
+driver::SceneJob job_for(const Scene& s, int size, double eps = 0x1p-16);
 
 // The part of the ray inside the box [lo, hi], t >= 0.
 std::optional<render::Span> box_span(const render::Ray& r, render::Vec3 lo, render::Vec3 hi);

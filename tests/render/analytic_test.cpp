@@ -74,17 +74,17 @@ TEST(Analytic, RaysParallelToAxes) {
     // From 5 units back, offset sideways by (0.3, 0.2) in the other two axes.
     const Vec3 side{d.x == 0 ? 0.3 : 0, d.y == 0 ? (d.x == 0 ? 0.2 : 0.3) : 0, d.z == 0 ? 0.2 : 0};
     const Ray ray{side - 5.0 * d, d};
-    std::optional<RayHit> hit = cast_ray(ray, *s.fn, opt);
+    std::optional<RayHit> hit = cast_in(s, ray, opt);
     ASSERT_TRUE(hit.has_value());
     EXPECT_NEAR(hit->t, 5 - std::sqrt(1 - 0.13), 0x1p-20 * 2);
     EXPECT_FALSE(hit->capped);
   }
   // Parallel to an axis outside the bounds' slab: a miss without dividing by 0.
-  EXPECT_FALSE(cast_ray(Ray{{-5, 1.3, 0}, {1, 0, 0}}, *s.fn, opt).has_value());
+  EXPECT_FALSE(cast_in(s, Ray{{-5, 1.3, 0}, {1, 0, 0}}, opt).has_value());
   // Along the bounds' face plane (closed box): nothing there, a miss.
-  EXPECT_FALSE(cast_ray(Ray{{-5, 1.2, 0}, {1, 0, -0.0}}, *s.fn, opt).has_value());
+  EXPECT_FALSE(cast_in(s, Ray{{-5, 1.2, 0}, {1, 0, -0.0}}, opt).has_value());
   // Through the centre along y: the near pole.
-  std::optional<RayHit> pole = cast_ray(Ray{{0, 5, 0}, {0, -1, 0}}, *s.fn, opt);
+  std::optional<RayHit> pole = cast_in(s, Ray{{0, 5, 0}, {0, -1, 0}}, opt);
   ASSERT_TRUE(pole.has_value());
   EXPECT_NEAR(pole->t, 4, 0x1p-20);
 }

@@ -26,7 +26,7 @@ void expect_no_nan(const image::Image& img) {
 // A solid between two boxes: every ray through `inner` hits (no holes),
 // every ray missing `outer` misses, and hits lie between the two entries.
 void expect_between_boxes(const Scene& s, Vec3 inner_lo, Vec3 inner_hi, Vec3 outer_lo, Vec3 outer_hi) {
-  RenderJob job = job_for(s, kSize);
+  SceneJob job = job_for(s, kSize);
   RenderStats stats;
   image::Image img = render_reference(job, &stats);
   expect_no_nan(img);
@@ -77,7 +77,7 @@ TEST(Extremes, ThinSlabIsHitByEveryCrossingRay) {
   Scene s = compile_scene("scene main bounds(vec3(-1), vec3(1)) = abs(z) - 0.00005;");
   ASSERT_NE(s.fn, nullptr);
   for (double eps : {0x1p-8, 0x1p-20}) {
-    RenderJob job = job_for(s, kSize, eps);
+    SceneJob job = job_for(s, kSize, eps);
     job.camera = Camera{{0.4, 0.3, 2.5}, {0, 0, 0}, {0, 1, 0}, 50};
     image::Image img = render_reference(job);
     const CameraFrame frame = camera_frame(job.camera);
@@ -103,7 +103,7 @@ TEST(Extremes, CameraInsideSeesTheFarSide) {
   // first hit is where it leaves the sphere; the normal faces the ray (inward).
   Scene s = compile_scene("scene main bounds(vec3(-2), vec3(2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 16);
+  SceneJob job = job_for(s, 16);
   job.camera = Camera{{0.2, 0.1, 0}, {0.2, 0.1, 1}, {0, 1, 0}, 60};
   image::Image img = render_reference(job);
   const CameraFrame frame = camera_frame(job.camera);
@@ -131,9 +131,9 @@ TEST(Extremes, GrazingRaysNearTheSilhouette) {
   const double eps = 0x1p-6;
   const CastOptions opt{eps, 20000, 0};
   for (double delta : {-1e-9, -1e-6, -1e-3})
-    EXPECT_TRUE(cast_ray(Ray{{-3, 1 + delta, 0}, {1, 0, 0}}, *s.fn, opt).has_value()) << delta;
+    EXPECT_TRUE(cast_in(s, Ray{{-3, 1 + delta, 0}, {1, 0, 0}}, opt).has_value()) << delta;
   for (double delta : {4 * eps, 16 * eps})
-    EXPECT_FALSE(cast_ray(Ray{{-3, 1 + delta, 0}, {1, 0, 0}}, *s.fn, opt).has_value()) << delta;
+    EXPECT_FALSE(cast_in(s, Ray{{-3, 1 + delta, 0}, {1, 0, 0}}, opt).has_value()) << delta;
 }
 
 TEST(Extremes, FinestEpsilonTerminatesByTheCannotSplitRule) {
@@ -141,7 +141,8 @@ TEST(Extremes, FinestEpsilonTerminatesByTheCannotSplitRule) {
   // adjacent doubles, well inside the cap.
   Scene s = compile_scene("scene main bounds(vec3(-1.2), vec3(1.2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  RayCaster caster(*s.fn, {}, 0);
+  const auto field = field_of(s);
+  RayCaster caster(*field, s.fn->bounds_lo, s.fn->bounds_hi);
   for (double eps : {0.0, 0x1p-24, 1e-300}) {
     CastResult r = caster.cast(Ray{{-3, 0.3, 0.2}, {1, 0, 0}}, {eps, 20000, 0});
     ASSERT_TRUE(r.hit.has_value());
@@ -155,7 +156,7 @@ TEST(Extremes, FinestEpsilonTerminatesByTheCannotSplitRule) {
 TEST(Extremes, StepCapGivesConservativeHits) {
   Scene s = compile_scene("scene main bounds(vec3(-1.2), vec3(1.2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 16);
+  SceneJob job = job_for(s, 16);
   const CameraFrame frame = camera_frame(job.camera);
   // max_steps 0: every ray that enters the bounds answers the cap, at the
   // midpoint of its whole span.

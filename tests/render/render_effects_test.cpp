@@ -9,7 +9,7 @@
 
 #include "runtime/image/compare.hpp"
 #include "runtime/image/io.hpp"
-#include "runtime/render/reference/shading.hpp"
+#include "runtime/render/core/shading.hpp"
 #include "tests/render/scene_fixture.hpp"
 
 namespace csg::render::testing {
@@ -24,7 +24,7 @@ constexpr const char* kTwoSpheres =
 TEST(RenderFrame, SameImageWithAnyThreadCount) {
   Scene s = compile_scene(kTwoSpheres);
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 24);
+  SceneJob job = job_for(s, 24);
   job.effects.shadows = true;
   job.effects.reflections = 1;
   image::Image one = render_reference(job, nullptr, 1);
@@ -40,7 +40,7 @@ TEST(RenderFrame, SameImageWithAnyThreadCount) {
 TEST(RenderFrame, MissesShowTheEnvironmentWithAlphaZero) {
   Scene s = compile_scene(kTwoSpheres);
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 24);
+  SceneJob job = job_for(s, 24);
   RenderStats stats;
   image::Image img = render_reference(job, &stats);
   const CameraFrame frame = camera_frame(job.camera);
@@ -72,7 +72,7 @@ TEST(RenderFrame, MissesShowTheEnvironmentWithAlphaZero) {
 TEST(RenderFrame, MaterialsFollowTheCsg) {
   Scene s = compile_scene(kTwoSpheres);
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 32);
+  SceneJob job = job_for(s, 32);
   job.camera = Camera{{0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 50};
   image::Image img = render_reference(job);
   // Rows through the middle: left sphere red (id 1), right one blue (id 2).
@@ -87,13 +87,13 @@ TEST(RenderFrame, MaterialsFollowTheCsg) {
 TEST(RenderFrame, HeadOnPixelMatchesTheShadingFormula) {
   Scene s = compile_scene("scene main bounds(vec3(-1.2), vec3(1.2)) = x^2 + y^2 + z^2 - 1;");
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 3);
+  SceneJob job = job_for(s, 3);
   job.camera = Camera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 10};
   image::Image img = render_reference(job);
   const CameraFrame frame = camera_frame(job.camera);
   const Ray ray = primary_ray(frame, 3, 3, 1, 1);  // straight down -z
   const Vec3 n{0, 0, 1};
-  const Vec3 c = blinn_phong(s.module().materials[0], n, ray.dir, light_direction(frame), 1);
+  const Vec3 c = blinn_phong(ir::describe_scene(s.module(), *s.fn).materials[0], n, ray.dir, light_direction(frame), 1);
   const std::size_t p = img.index(1, 1);
   EXPECT_NEAR(img.rgba[4 * p], c.x, 1e-5);
   EXPECT_NEAR(img.rgba[4 * p + 1], c.y, 1e-5);
@@ -103,10 +103,10 @@ TEST(RenderFrame, HeadOnPixelMatchesTheShadingFormula) {
 TEST(RenderFrame, EffectsChangeColorNotGeometry) {
   Scene s = compile_scene(kTwoSpheres);
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 20);
+  SceneJob job = job_for(s, 20);
   image::Image plain = render_reference(job);
   for (int effect = 0; effect < 3; ++effect) {
-    RenderJob fx = job;
+    SceneJob fx = job;
     if (effect == 0) fx.effects.shadows = true;
     if (effect == 1) fx.effects.reflections = 2;
     if (effect == 2) fx.effects.transparency = 0.5;
@@ -141,7 +141,7 @@ TEST(RenderFrame, RenderedExrRoundTrips) {
 }
 
 TEST(RenderFrame, EmptyJobGivesAnEmptyImage) {
-  RenderJob job;
+  SceneJob job;
   EXPECT_EQ(render_reference(job).width, 0);
 }
 
@@ -174,7 +174,7 @@ TEST(RenderFrame, DISABLED_Timing256) {
 TEST(RenderFrame, DISABLED_EffectsPicture) {
   Scene s = compile_scene(std::string(kTwoSpheres));
   ASSERT_NE(s.fn, nullptr);
-  RenderJob job = job_for(s, 160);
+  SceneJob job = job_for(s, 160);
   job.effects.shadows = true;
   job.effects.reflections = 2;
   job.effects.transparency = 0.3;

@@ -15,7 +15,7 @@ namespace csg::render::testing {
 // - A ray that misses can still hit where its closest approach is within
 //   the same widening: min f <= eps spread(t_min) + A eps^2. Those pixels are
 //   exempt from the mask check (only from a reference hit, never a miss).
-AnalyticReport check_against_quadric(const RenderJob& job, const Quadric& quad) {
+AnalyticReport check_against_quadric(const SceneJob& job, const Quadric& quad) {
   AnalyticReport rep;
   image::Image img = render_reference(job);
   const CameraFrame frame = camera_frame(job.camera);

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/renderers.hpp"
+#include "compiler/ir/interpreter_field.hpp"
 #include "runtime/render/reference/ray_cast.hpp"
 #include "runtime/render/reference/render_reference.hpp"
 
@@ -28,14 +30,24 @@ inline Scene compile_scene(const std::string& text) {
   return s;
 }
 
-inline RenderJob job_for(const Scene& s, int size, double eps = 0x1p-16) {
-  RenderJob job;
-  job.module = &s.module();
-  job.scene = s.fn;
-  job.width = job.height = size;
-  job.camera = default_camera(s.fn->bounds_lo, s.fn->bounds_hi, size, size);
+using driver::SceneJob;
+
+inline SceneJob job_for(const Scene& s, int size, double eps = 0x1p-16) {
+  SceneJob job = driver::scene_job(s.module(), *s.fn, size, size);
   job.eps = eps;
   return job;
+}
+
+// The reference renderer over the interpreter, as the registry runs it.
+inline image::Image render_reference(const SceneJob& job, RenderStats* stats = nullptr, unsigned threads = 0) {
+  return driver::render_with_reference(job, stats, threads);
+}
+
+// The scene's interpreter Field (default params, t = 0).
+inline std::unique_ptr<Field> field_of(const Scene& s) { return ir::interpreter_field(s.module(), *s.fn); }
+
+inline std::optional<RayHit> cast_in(const Scene& s, const Ray& ray, const CastOptions& options) {
+  return cast_ray(ray, *field_of(s), s.fn->bounds_lo, s.fn->bounds_hi, options);
 }
 
 // f(p) = sum k_i (p_i - q_i)^2 - s: convex along every ray, which gives the
@@ -105,6 +117,6 @@ struct AnalyticReport {
   double worst_depth_ratio = 0;  // max |t - t*| / tolerance
 };
 
-AnalyticReport check_against_quadric(const RenderJob& job, const Quadric& quad);
+AnalyticReport check_against_quadric(const SceneJob& job, const Quadric& quad);
 
 }  // namespace csg::render::testing

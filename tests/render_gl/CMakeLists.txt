@@ -14,8 +14,6 @@ gtest_discover_tests(render_gl_renderer_test PROPERTIES LABELS render_gl)
 
 # csgc's shared render options, compiled in: `--gl` without running the binary.
 set(csgc_dir ${PROJECT_SOURCE_DIR}/tools/csgc)
-add_executable(render_gl_cli_test cli_gl_test.cpp ${csgc_dir}/render_options.cpp ${csgc_dir}/batch_input.cpp
-               ${csgc_dir}/evaluator.cpp)
-target_link_libraries(render_gl_cli_test PRIVATE csg_driver csg_render_glsl csg_render_reference csg_image
-                      CLI11::CLI11 GTest::gtest_main csg_defaults)
+add_executable(render_gl_cli_test cli_gl_test.cpp ${csgc_dir}/render_options.cpp)
+target_link_libraries(render_gl_cli_test PRIVATE csg_driver CLI11::CLI11 GTest::gtest_main csg_defaults)
 gtest_discover_tests(render_gl_cli_test PROPERTIES LABELS render_gl)

@@ -1,5 +1,6 @@
-// `csgc render --gl ...` through the shared render options, without the
-// binary: parsing, the availability check and one frame per API.
+// `csgc render --gl ...` through the shared render options and the driver's
+// glsl entry, without the binary: parsing, the availability check and one
+// frame per API.
 #include "tools/csgc/render_options.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+
+#include "compiler/driver/renderers.hpp"
 
 namespace csg::cli {
 namespace {
@@ -44,10 +48,12 @@ TEST(CliGl, ParsesTheGlOption) {
 TEST(CliGl, EglAndOsmesaFramesAgree) {
   RenderArgs a;
   ASSERT_TRUE(parse(a, {"--size", "24x16", "--gl", "egl"}, sphere_file("csg_cli_gl_test_sphere.csg")));
-  auto prepared = prepare_render(a);
+  auto prepared = driver::prepare_render(a, std::cerr);
   ASSERT_TRUE(prepared);
-  auto egl = render_frame(prepared->job, a.backend, "egl");
-  auto osmesa = render_frame(prepared->job, a.backend, "osmesa");
+  const driver::Renderer* glsl = driver::find_renderer(a.renderer);
+  ASSERT_NE(glsl, nullptr);
+  auto egl = glsl->render(prepared->job, {"egl", 0}, std::cerr);
+  auto osmesa = glsl->render(prepared->job, {"osmesa", 0}, std::cerr);
   ASSERT_TRUE(egl && osmesa);
   EXPECT_NE(egl->summary.find("glsl (EGL "), std::string::npos) << egl->summary;
   EXPECT_NE(osmesa->summary.find("glsl (OSMesa, "), std::string::npos) << osmesa->summary;

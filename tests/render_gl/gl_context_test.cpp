@@ -1,15 +1,15 @@
 // Choosing the GL API at run time: what each route gives here, what auto
 // picks, that OSMesa and EGL contexts coexist, and clean errors.
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cstdint>
 
-#include "runtime/render/osmesa/egl_library.hpp"
-#include "runtime/render/osmesa/gl_binding.hpp"
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/egl_library.hpp"
+#include "runtime/render/gl/gl_binding.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 #include "tests/render_gl/test_shaders.hpp"
 
 namespace csg::render::gl {

@@ -1,6 +1,6 @@
 // The GL pipeline with hand-written programs, through OSMesa and through EGL:
 // exact readback, row order, seam-free bands, uniforms, clean shader errors.
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <memory>
 #include <ostream>
 
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
 #include "tests/render_gl/test_shaders.hpp"
 
 namespace csg::render::gl {

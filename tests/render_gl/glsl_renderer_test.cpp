@@ -1,6 +1,7 @@
 // render_glsl end to end: a sphere scene through the compiler, the GLSL
-// backend and OSMesa or EGL, against the analytic hit mask and depth.
-#include "runtime/render/osmesa/glsl_renderer.hpp"
+// backend (the driver's glsl entry) and OSMesa or EGL, against the analytic
+// hit mask and depth.
+#include "runtime/render/gl/glsl_renderer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/renderers.hpp"
 
 namespace csg::render {
 namespace {
@@ -69,12 +71,12 @@ class GlslRenderer : public ::testing::Test {
   }
 
   std::unique_ptr<driver::Compilation> comp;
-  RenderJob job;
+  driver::SceneJob job;
 };
 
 TEST_F(GlslRenderer, SphereMatchesTheAnalyticHitMaskAndDepth) {
   GlRenderStats stats;
-  const image::Image img = render_glsl(job, &stats);
+  const image::Image img = driver::render_with_glsl(job, &stats);
   ASSERT_EQ(img.width, 64);
   ASSERT_EQ(img.height, 64);
   EXPECT_GT(expect_sphere(img, 1.0), 500);
@@ -86,13 +88,13 @@ TEST_F(GlslRenderer, SphereMatchesTheAnalyticHitMaskAndDepth) {
 
 TEST_F(GlslRenderer, ParamsReachTheShader) {
   job.params = {0.7};
-  EXPECT_GT(expect_sphere(render_glsl(job), 0.7), 200);
+  EXPECT_GT(expect_sphere(driver::render_with_glsl(job), 0.7), 200);
 }
 
 TEST_F(GlslRenderer, TheStepCapIsCounted) {
   job.max_steps = 3;
   GlRenderStats stats;
-  render_glsl(job, &stats);
+  driver::render_with_glsl(job, &stats);
   EXPECT_GT(stats.capped_rays, 0);
 }
 
@@ -100,7 +102,7 @@ TEST_F(GlslRenderer, TimeReachesTheShader) {
   job.scene = driver::select_scene(*comp, "timed");
   ASSERT_NE(job.scene, nullptr);
   job.t = 1;
-  EXPECT_GT(expect_sphere(render_glsl(job), 0.9), 300);
+  EXPECT_GT(expect_sphere(driver::render_with_glsl(job), 0.9), 300);
 }
 
 // Shadows, reflection rays and transparency compile, and the renderer knows
@@ -109,7 +111,7 @@ TEST_F(GlslRenderer, EveryEffectBuildsAndKeepsTheHitMask) {
   job.effects.shadows = true;
   job.effects.reflections = 2;
   job.effects.transparency = 0.4;
-  const image::Image img = render_glsl(job);
+  const image::Image img = driver::render_with_glsl(job);
   for (int j = 0; j < img.height; ++j)
     for (int i = 0; i < img.width; ++i) {
       const Ray ray = primary_ray(camera_frame(job.camera), img.width, img.height, i, j);
@@ -134,10 +136,10 @@ TEST_F(GlslRenderer, OsmesaAndEglGiveBitIdenticalImages) {
   GlRenderOptions o;
   GlRenderStats sa, sb;
   o.api = gl::GlApi::OSMesa;
-  const image::Image a = render_glsl(job, &sa, o);
+  const image::Image a = driver::render_with_glsl(job, &sa, o);
   o.api = gl::GlApi::Egl;
   o.band_rows = 7;  // bands are seam-free, so this must not matter either
-  const image::Image b = render_glsl(job, &sb, o);
+  const image::Image b = driver::render_with_glsl(job, &sb, o);
   EXPECT_EQ(sa.gl_api, "osmesa");
   EXPECT_EQ(sa.gl_route, "OSMesa");
   EXPECT_EQ(sb.gl_api, "egl");
@@ -159,14 +161,14 @@ TEST_F(GlslRenderer, OsmesaAndEglGiveBitIdenticalImages) {
 
 TEST_F(GlslRenderer, StatsNameTheApi) {
   GlRenderStats st;
-  render_glsl(job, &st);
+  driver::render_with_glsl(job, &st);
   EXPECT_TRUE(st.gl_api == "osmesa" || st.gl_api == "egl") << st.gl_api;
   EXPECT_FALSE(st.gl_route.empty());
 }
 
 TEST_F(GlslRenderer, RejectsAWrongParamCount) {
   job.params = {0.7, 0.8};
-  EXPECT_THROW(render_glsl(job), std::invalid_argument);
+  EXPECT_THROW(driver::render_with_glsl(job), std::invalid_argument);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "compiler/driver/numbers.hpp"
+
 namespace csg::cli {
 
 class BatchReader {
@@ -25,8 +27,6 @@ class BatchReader {
   std::string error_;
 };
 
-// Parses one number as the command line and batch files accept it (decimal,
-// hex float, inf, nan); the whole text must be the number.
-std::optional<double> parse_number(const std::string& text);
+using driver::parse_number;
 
 }  // namespace csg::cli

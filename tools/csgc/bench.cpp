@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/driver/renderers.hpp"
 #include "runtime/image/compare.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
@@ -89,9 +90,12 @@ int run_bench(const BenchArgs& a) {
     return kUsageError;
   }
   // Honest compile times: Mesa would otherwise reuse its disk cache.
-  if (a.render.backend == "glsl") setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-  auto prepared = prepare_render(a.render);
+  if (a.render.renderer == "glsl") setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+  auto prepared = driver::prepare_render(a.render, std::cerr);
   if (!prepared) return kUserError;
+  const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
+  const driver::RendererOptions options{a.render.gl, 0};
+  driver::SceneJob fine = prepared->job;
   render::RenderJob* job = &prepared->job;
   std::string stem = a.render.file.substr(a.render.file.find_last_of('/') + 1);
   stem = stem.substr(0, stem.rfind('.'));
@@ -99,10 +103,9 @@ int run_bench(const BenchArgs& a) {
   std::string png = a.plot.empty() ? csv.substr(0, csv.rfind('.')) + ".png" : a.plot;
 
   int finest = *std::min_element(exps.begin(), exps.end());
-  render::RenderJob fine = *job;
   fine.eps = std::ldexp(1.0, finest - 2);
-  std::cerr << "reference: " << a.render.backend << " at eps 2^" << finest - 2 << "\n";
-  auto ref = render_frame(fine, a.render.backend, a.render.gl);
+  std::cerr << "reference: " << a.render.renderer << " at eps 2^" << finest - 2 << "\n";
+  auto ref = renderer.render(fine, options, std::cerr);
   if (!ref) return kUserError;
 
   std::ofstream out(csv);
@@ -115,10 +118,10 @@ int run_bench(const BenchArgs& a) {
   for (std::size_t k = 0; k < exps.size(); ++k) {
     job->eps = std::ldexp(1.0, exps[k]);
     std::vector<double> times;
-    Frame last;
+    driver::Frame last;
     double compile_ms = 0;
     for (int r = 0; r < a.runs; ++r) {
-      auto frame = render_frame(*job, a.render.backend, a.render.gl);
+      auto frame = renderer.render(prepared->job, options, std::cerr);
       if (!frame) return kUserError;
       last = std::move(*frame);
       times.push_back(last.render_ms);
@@ -139,7 +142,7 @@ int run_bench(const BenchArgs& a) {
   }
   out.close();
   std::cerr << "wrote " << csv << "\n";
-  if (!write_plot(csv, png, stem + " (" + a.render.backend + ", " + a.render.size + ")")) {
+  if (!write_plot(csv, png, stem + " (" + a.render.renderer + ", " + a.render.size + ")")) {
     std::cerr << "csgc: error: gnuplot failed; the CSV is complete (" << csv << ")\n";
     return kUserError;
   }

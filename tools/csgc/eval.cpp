@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/render_setup.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/evaluator.hpp"
@@ -130,7 +131,7 @@ int run_eval(const EvalArgs& a) {
     return kUserError;
   }
   std::string error;
-  auto params = resolve_params(*c->module, a.params, error);
+  auto params = driver::resolve_params(*c->module, a.params, error);
   if (!params) {
     std::cerr << "csgc: error: " << error << "\n";
     return kUserError;

@@ -3,45 +3,8 @@
 #include <cmath>
 
 #include "compiler/ir/interpreter.hpp"
-#include "compiler/ir/printer.hpp"
-#include "tools/csgc/batch_input.hpp"
 
 namespace csg::cli {
-
-std::optional<std::vector<double>> resolve_params(const ir::Module& m, const std::vector<std::string>& assignments,
-                                                  std::string& error) {
-  std::vector<double> values = ir::default_params(m);
-  for (const std::string& a : assignments) {
-    auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      error = "--param '" + a + "': expected NAME=VALUE";
-      return std::nullopt;
-    }
-    std::string name = a.substr(0, eq);
-    auto value = parse_number(a.substr(eq + 1));
-    if (!value || !std::isfinite(*value)) {
-      error = "--param " + name + ": '" + a.substr(eq + 1) + "' is not a finite number";
-      return std::nullopt;
-    }
-    std::size_t i = 0;
-    while (i < m.params.size() && m.params[i].name != name) ++i;
-    if (i == m.params.size()) {
-      std::string known;
-      for (const auto& p : m.params) known += (known.empty() ? "" : ", ") + p.name;
-      error = "--param " + name + ": no such parameter (parameters: " + (known.empty() ? "none" : known) +
-              ") [unknown-param]";
-      return std::nullopt;
-    }
-    const ir::ParamInfo& p = m.params[i];
-    if (*value < p.lo || *value > p.hi) {
-      error = "--param " + name + "=" + a.substr(eq + 1) + ": outside the declared range [" + ir::format_number(p.lo) +
-              ", " + ir::format_number(p.hi) + "] [param-value-out-of-range]";
-      return std::nullopt;
-    }
-    values[i] = *value;
-  }
-  return values;
-}
 
 struct Evaluator::Impl {
   const ir::Module& module;

@@ -20,11 +20,6 @@ struct BoxResult {
   double lo, hi;
 };
 
-// Turns NAME=VALUE strings into a full parameter vector (defaults filled in),
-// checking names and ranges; nullopt with a message on error.
-std::optional<std::vector<double>> resolve_params(const ir::Module& m, const std::vector<std::string>& assignments,
-                                                  std::string& error);
-
 class Evaluator {
  public:
   Evaluator(const ir::Module& m, const ir::Function& scene, Precision precision, std::vector<double> params,

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "compiler/driver/renderers.hpp"
 #include "runtime/image/io.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/render_options.hpp"
@@ -36,9 +37,10 @@ int run_render(const RenderCommandArgs& a) {
     std::cerr << "csgc: error: -o '" << a.output << "': the output must end in .png or .exr\n";
     return kUsageError;
   }
-  auto prepared = prepare_render(a.render);
+  auto prepared = driver::prepare_render(a.render, std::cerr);
   if (!prepared) return kUserError;
-  auto frame = render_frame(prepared->job, a.render.backend, a.render.gl);
+  const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
+  auto frame = renderer.render(prepared->job, {a.render.gl, 0}, std::cerr);
   if (!frame) return kUserError;
   image::Image& img = frame->image;
   if (a.render.gradient_shading) shade_by_gradient(img);

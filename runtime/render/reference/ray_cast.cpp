@@ -31,22 +31,23 @@ std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double
   return Span{t0, t1};
 }
 
-RayCaster::RayCaster(const ir::Function& fn, std::vector<double> params, double time)
-    : fn_(&fn), params_(std::move(params)), time_(time), box_(fn) {
+RayCaster::RayCaster(Field& field, const double lo[3], const double hi[3]) : field_(&field) {
+  std::copy_n(lo, 3, lo_);
+  std::copy_n(hi, 3, hi_);
   stack_.reserve(64);
 }
 
 bool RayCaster::may_hold_zero(const Ray& ray, double a, double b) {
   const I seg = I::of(a, b);
-  I f = box_.eval(coordinate(ray.origin.x, ray.dir.x, seg), coordinate(ray.origin.y, ray.dir.y, seg),
-                  coordinate(ray.origin.z, ray.dir.z, seg), time_, params_);
+  I f = field_->box(coordinate(ray.origin.x, ray.dir.x, seg), coordinate(ray.origin.y, ray.dir.y, seg),
+                    coordinate(ray.origin.z, ray.dir.z, seg));
   if (std::isnan(f.lo) || std::isnan(f.hi)) return true;  // NaN never drops
   return !f.is_empty() && f.contains_zero();
 }
 
 CastResult RayCaster::cast(const Ray& ray, const CastOptions& options) {
   CastResult r;
-  std::optional<Span> span = clip_to_box(ray, fn_->bounds_lo, fn_->bounds_hi, options.t_min);
+  std::optional<Span> span = clip_to_box(ray, lo_, hi_, options.t_min);
   if (!span) return r;
   // Depth-first, near half first: segments are visited in order along the
   // ray, so the next one always starts where the dropped one ended and only
@@ -75,9 +76,9 @@ CastResult RayCaster::cast(const Ray& ray, const CastOptions& options) {
   return r;
 }
 
-std::optional<RayHit> cast_ray(const Ray& ray, const ir::Function& fn, const CastOptions& options,
-                               std::span<const double> params, double time) {
-  RayCaster caster(fn, std::vector<double>(params.begin(), params.end()), time);
+std::optional<RayHit> cast_ray(const Ray& ray, Field& field, const double lo[3], const double hi[3],
+                               const CastOptions& options) {
+  RayCaster caster(field, lo, hi);
   return caster.cast(ray, options).hit;
 }
 

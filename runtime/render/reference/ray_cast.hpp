@@ -3,11 +3,10 @@
 // (docs/rendering.md, "Ray casting by interval bisection"), in double.
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <vector>
 
-#include "compiler/ir/interpreter.hpp"
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
+#include "runtime/render/core/field.hpp"
 
 namespace csg::render {
 
@@ -34,26 +33,24 @@ struct Span {
 };
 std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min);
 
-// Owns the evaluators (not thread-safe: one per thread).
+// Casts against a Field inside the box [lo, hi]; not thread-safe (the Field
+// is not): one per thread, each with its own Field.
 class RayCaster {
  public:
-  RayCaster(const ir::Function& fn, std::vector<double> params, double time);
+  RayCaster(Field& field, const double lo[3], const double hi[3]);
   CastResult cast(const Ray& ray, const CastOptions& options);
   // Whether the field's interval extension over the segment [a, b] of the
   // ray may hold 0 (NaN bounds may; empty does not).
   bool may_hold_zero(const Ray& ray, double a, double b);
-  const ir::Function& function() const { return *fn_; }
 
  private:
-  const ir::Function* fn_;
-  std::vector<double> params_;
-  double time_;
-  ir::BoxEvaluator<double> box_;
+  Field* field_;
+  double lo_[3], hi_[3];
   std::vector<double> stack_;  // far ends of the segments still to visit
 };
 
-// One-shot convenience for tests (builds the evaluators per call).
-std::optional<RayHit> cast_ray(const Ray& ray, const ir::Function& fn, const CastOptions& options,
-                               std::span<const double> params = {}, double time = 0);
+// One-shot convenience for tests.
+std::optional<RayHit> cast_ray(const Ray& ray, Field& field, const double lo[3], const double hi[3],
+                               const CastOptions& options);
 
 }  // namespace csg::render

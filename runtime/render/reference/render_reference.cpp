@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <optional>
 #include <thread>
 #include <vector>
 
-#include "compiler/ir/interpreter.hpp"
 #include "runtime/render/reference/ray_cast.hpp"
-#include "runtime/render/reference/shading.hpp"
+#include "runtime/render/core/shading.hpp"
 
 namespace csg::render {
 
@@ -28,9 +28,8 @@ struct Hit {
 // What every thread shares, read-only.
 struct Shared {
   const RenderJob* job = nullptr;
-  const ir::Module* module = nullptr;
-  const ir::Function* scene = nullptr;
-  ir::Function surface;
+  const SceneDesc* scene = nullptr;
+  const Field* field = nullptr;
   std::vector<double> params;
   CameraFrame frame;
   Vec3 light;
@@ -41,7 +40,7 @@ struct Shared {
 class Tracer {
  public:
   explicit Tracer(const Shared& s)
-      : s_(s), caster_(*s.scene, s.params, s.job->t), surface_(s.surface), point_(*s.scene) {}
+      : s_(s), field_(bound_clone(s)), caster_(*field_, s.scene->bounds_lo, s.scene->bounds_hi) {}
 
   RenderStats stats;
 
@@ -81,7 +80,7 @@ class Tracer {
         img.material[index] = hit->material;
         img.rgba[4 * index + 3] = 1;
       }
-      const ir::MaterialInfo& m = s_.module->materials[hit->material];
+      const Material& m = s_.scene->materials[hit->material];
       const double transparency = m.transparency > 0 ? m.transparency : fx.transparency;
       const double alpha = std::clamp(1 - transparency, 0.0, 1.0);
       acc = acc + (remaining * alpha) * shade(ray, *hit, fx.reflections);
@@ -99,7 +98,7 @@ class Tracer {
   // surface they meet as opaque.
   Vec3 shade(const Ray& ray, const Hit& hit, int bounces_left) {
     const Effects& fx = s_.job->effects;
-    const ir::MaterialInfo& m = s_.module->materials[hit.material];
+    const Material& m = s_.scene->materials[hit.material];
     const Vec3 offset = hit.p + (2 * s_.job->eps) * hit.n;
     double vis = 1;
     // Shadow rays start 2 shadow_eps off the surface: their coarse segments
@@ -120,7 +119,13 @@ class Tracer {
     return color;
   }
 
-  double surface_at(Vec3 p) { return surface_.eval(p.x, p.y, p.z, s_.job->t, s_.params).field; }
+  static std::unique_ptr<Field> bound_clone(const Shared& s) {
+    std::unique_ptr<Field> f = s.field->clone();
+    f->set_inputs(s.job->t, s.params);
+    return f;
+  }
+
+  double surface_at(Vec3 p) { return field_->surface_point(p.x, p.y, p.z); }
 
   // normalize(grad s) by central differences, facing the ray; -d where the
   // gradient is zero or not finite.
@@ -138,16 +143,15 @@ class Tracer {
   // The material result, as an index into the module's materials; 0 when
   // it is not a valid index.
   std::uint32_t material(Vec3 p) {
-    const double v = point_.eval(p.x, p.y, p.z, s_.job->t, s_.params).material;
-    const double count = static_cast<double>(s_.module->materials.size());
+    const double v = field_->material(p.x, p.y, p.z);
+    const double count = static_cast<double>(s_.scene->materials.size());
     if (!(v >= 0) || !(v < count)) return 0;
     return static_cast<std::uint32_t>(std::lround(std::min(v, count - 1)));
   }
 
   const Shared& s_;
+  std::unique_ptr<Field> field_;
   RayCaster caster_;
-  ir::PointEvaluator<double> surface_;
-  ir::PointEvaluator<double> point_;
 };
 
 void add(RenderStats& total, const RenderStats& part) {
@@ -160,22 +164,22 @@ void add(RenderStats& total, const RenderStats& part) {
 
 }  // namespace
 
-image::Image render_reference(const RenderJob& job, RenderStats* stats, unsigned threads) {
+image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job, RenderStats* stats,
+                              unsigned threads) {
   const auto start = std::chrono::steady_clock::now();
   if (stats) *stats = RenderStats{};
-  if (!job.module || !job.scene || job.width < 1 || job.height < 1 || job.module->materials.empty()) return {};
+  if (job.width < 1 || job.height < 1 || scene.materials.empty()) return {};
 
   Shared s;
   s.job = &job;
-  s.module = job.module;
-  s.scene = job.scene;
-  s.surface = ir::surface_function(*job.scene);
-  s.params = ir::default_params(*job.module);
+  s.scene = &scene;
+  s.field = &field;
+  for (const ParamDesc& p : scene.params) s.params.push_back(p.default_value);
   std::copy_n(job.params.begin(), std::min(job.params.size(), s.params.size()), s.params.begin());
   s.frame = camera_frame(job.camera);
   s.light = light_direction(s.frame);
   double extent = 0;
-  for (int k = 0; k < 3; ++k) extent = std::max(extent, job.scene->bounds_hi[k] - job.scene->bounds_lo[k]);
+  for (int k = 0; k < 3; ++k) extent = std::max(extent, scene.bounds_hi[k] - scene.bounds_lo[k]);
   s.h = 0x1p-12 * extent;
 
   image::Image img(job.width, job.height);

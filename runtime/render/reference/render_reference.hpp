@@ -1,11 +1,14 @@
 #pragma once
 // The CPU reference renderer: docs/rendering.md exactly, in double precision
-// over the reference interpreter, one std::thread per core over rows (the
-// output does not depend on the thread count).
+// over a Field (the interpreter's, as the oracle), one std::thread per core
+// over rows, each with its own clone of the Field (the output does not depend
+// on the thread count).
 #include <cstdint>
 
 #include "runtime/image/image.hpp"
-#include "runtime/render/render_job.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/core/scene.hpp"
+#include "runtime/render/core/render_job.hpp"
 
 namespace csg::render {
 
@@ -18,9 +21,11 @@ struct RenderStats {
   std::int64_t capped_primary = 0;
 };
 
-// An empty Image (0x0) when the job has no module/scene or a size below 1.
-// job.params may be empty (the module's defaults) or shorter (defaults fill
-// the rest). threads = 0: std::thread::hardware_concurrency().
-image::Image render_reference(const RenderJob& job, RenderStats* stats = nullptr, unsigned threads = 0);
+// An empty Image (0x0) when the scene has no materials or the size is below 1.
+// job.params may be empty (the scene's defaults) or shorter (defaults fill
+// the rest); they and job.t are bound to each thread's clone of `field`.
+// threads = 0: std::thread::hardware_concurrency().
+image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job,
+                              RenderStats* stats = nullptr, unsigned threads = 0);
 
 }  // namespace csg::render

@@ -1,4 +1,4 @@
-#include "runtime/render/osmesa/gl_shader.hpp"
+#include "runtime/render/gl/gl_shader.hpp"
 
 #include <algorithm>
 #include <set>

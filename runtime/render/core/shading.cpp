@@ -1,4 +1,4 @@
-#include "runtime/render/reference/shading.hpp"
+#include "runtime/render/core/shading.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@ Vec3 environment(Vec3 d) {
 
 Vec3 reflect(Vec3 d, Vec3 n) { return d - (2 * dot(d, n)) * n; }
 
-Vec3 blinn_phong(const ir::MaterialInfo& m, Vec3 n, Vec3 d, Vec3 light, double vis) {
+Vec3 blinn_phong(const Material& m, Vec3 n, Vec3 d, Vec3 light, double vis) {
   const Vec3 c{m.color[0], m.color[1], m.color[2]};
   const Vec3 h = normalize(light - d);
   const double diffuse = 0.12 + 0.88 * std::max(dot(n, light), 0.0) * vis;

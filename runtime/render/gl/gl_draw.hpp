@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/render/osmesa/gl_context.hpp"
-#include "runtime/render/osmesa/gl_shader.hpp"
+#include "runtime/render/gl/gl_context.hpp"
+#include "runtime/render/gl/gl_shader.hpp"
 
 namespace csg::render::gl {
 

@@ -1,4 +1,4 @@
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,11 +1,11 @@
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <vector>
 
-#include "runtime/render/osmesa/gl_binding.hpp"
+#include "runtime/render/gl/gl_binding.hpp"
 
 namespace csg::render::gl {
 namespace {

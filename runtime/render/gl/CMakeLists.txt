@@ -9,7 +9,6 @@ add_library(csg_gl_osmesa STATIC gl_loader.cpp gl_context.cpp osmesa_binding.cpp
 target_include_directories(csg_gl_osmesa PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_gl_osmesa PUBLIC PkgConfig::OSMESA PRIVATE ${CMAKE_DL_LIBS} csg_defaults)
 
-# RenderJob -> emit_glsl -> OSMesa or EGL -> image::Image.
+# An emitted program (text) + SceneDesc + RenderJob -> OSMesa or EGL -> image::Image.
 add_library(csg_render_glsl STATIC glsl_renderer.cpp)
-target_link_libraries(csg_render_glsl PUBLIC csg_render_core csg_gl_osmesa
-                      PRIVATE csg_backend_glsl csg_support csg_defaults)
+target_link_libraries(csg_render_glsl PUBLIC csg_render_core csg_image csg_gl_osmesa PRIVATE csg_defaults)

@@ -1,4 +1,4 @@
-#include "runtime/render/osmesa/gl_loader.hpp"
+#include "runtime/render/gl/gl_loader.hpp"
 
 namespace csg::render::gl {
 

@@ -1,4 +1,4 @@
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,11 +1,11 @@
-#include "runtime/render/osmesa/egl_library.hpp"
+#include "runtime/render/gl/egl_library.hpp"
 
 #include <dlfcn.h>
 
 #include <cstring>
 #include <mutex>
 
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 namespace csg::render::gl {
 

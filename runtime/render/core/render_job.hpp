@@ -1,11 +1,12 @@
 #pragma once
-// What to render: one scene of a compiled module, the camera, the bisection
-// epsilon and the effects. Every backend takes the same job and must produce
-// the same hit mask and depth (up to epsilon): docs/rendering.md.
+// How to render a scene: the camera, the bisection epsilon, time, param
+// values and effects. The scene itself reaches a renderer as a Field (or, for
+// the GL renderer, an emitted program) and a SceneDesc. Every backend takes
+// the same job and must produce the same hit mask and depth (up to epsilon):
+// docs/rendering.md.
 #include <vector>
 
-#include "compiler/ir/ir.hpp"
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
 
 namespace csg::render {
 
@@ -16,15 +17,13 @@ struct Effects {
 };
 
 struct RenderJob {
-  const ir::Module* module = nullptr;
-  const ir::Function* scene = nullptr;
   int width = 512, height = 512;
   Camera camera;
   double eps = 0x1p-16;         // absolute, in scene units along the unit ray
   double shadow_eps = 0x1p-10;  // coarser for shadow rays
   int max_steps = 20000;        // interval evaluations per ray before the cap answer
   double t = 0;                 // time
-  std::vector<double> params;   // every param, in Module::params order
+  std::vector<double> params;   // every param, in SceneDesc::params order (empty: the defaults)
   Effects effects;
 };
 

@@ -1,44 +1,36 @@
-#include "runtime/render/osmesa/glsl_renderer.hpp"
+#include "runtime/render/gl/glsl_renderer.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
-#include "compiler/backend/glsl/glsl_backend.hpp"
-#include "compiler/support/internal_error.hpp"
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 
 namespace csg::render {
 namespace {
 
-namespace glsl = csg::backend::glsl;
 using gl::UniformValue;
 
 float f(double x) { return static_cast<float>(x); }
 
-glsl::GlslOptions glsl_options(const RenderJob& job) {
-  glsl::GlslOptions o;
-  o.shadows = job.effects.shadows;
-  o.reflections = job.effects.reflections > 0;
-  bool material_transparency = false;
-  for (const ir::MaterialInfo& m : job.module->materials) material_transparency |= m.transparency > 0;
-  o.transparency = job.effects.transparency > 0 || material_transparency;
-  return o;
+[[noreturn]] void bad_program(const std::string& what) {
+  throw std::logic_error("GLSL program and renderer disagree: " + what);
 }
 
-double param_value(const RenderJob& job, int index) {
-  const auto& params = job.module->params;
+double param_value(const SceneDesc& scene, const RenderJob& job, int index) {
+  const auto& params = scene.params;
   if (index < 0 || static_cast<std::size_t>(index) >= params.size())
-    internal_error("GLSL backend: uniform for param index " + std::to_string(index) + " of " +
-                   std::to_string(params.size()));
+    bad_program("uniform for param index " + std::to_string(index) + " of " + std::to_string(params.size()));
   const auto i = static_cast<std::size_t>(index);
   return job.params.empty() ? params[i].default_value : job.params[i];
 }
 
-UniformValue uniform_value(const glsl::UniformInfo& u, const RenderJob& job, const CameraFrame& fr) {
+UniformValue uniform_value(const ShaderUniform& u, const SceneDesc& scene, const RenderJob& job,
+                           const CameraFrame& fr) {
   const auto vec3 = [&](Vec3 v) { return UniformValue::v3(u.name, f(v.x), f(v.y), f(v.z)); };
   UniformValue v;
-  if (u.param_index >= 0) v = UniformValue::f1(u.name, f(param_value(job, u.param_index)));
+  if (u.param_index >= 0) v = UniformValue::f1(u.name, f(param_value(scene, job, u.param_index)));
   else if (u.name == "u_resolution") v = UniformValue::v2(u.name, f(job.width), f(job.height));
   else if (u.name == "u_eye") v = vec3(fr.eye);
   else if (u.name == "u_right") v = vec3(fr.right);
@@ -51,25 +43,23 @@ UniformValue uniform_value(const glsl::UniformInfo& u, const RenderJob& job, con
   else if (u.name == "u_time") v = UniformValue::f1(u.name, f(job.t));
   else if (u.name == "u_reflections") v = UniformValue::i1(u.name, job.effects.reflections);
   else if (u.name == "u_transparency") v = UniformValue::f1(u.name, f(job.effects.transparency));
-  else internal_error("GLSL backend declared uniform " + u.name + ", which the renderer does not know");
+  else bad_program("declared uniform " + u.name + ", which the renderer does not know");
 
-  const gl::UniformKind want = u.type == glsl::UniformType::Float  ? gl::UniformKind::Float
-                               : u.type == glsl::UniformType::Int  ? gl::UniformKind::Int
-                               : u.type == glsl::UniformType::Vec2 ? gl::UniformKind::Vec2
+  const gl::UniformKind want = u.type == ShaderUniformType::Float  ? gl::UniformKind::Float
+                               : u.type == ShaderUniformType::Int  ? gl::UniformKind::Int
+                               : u.type == ShaderUniformType::Vec2 ? gl::UniformKind::Vec2
                                                                    : gl::UniformKind::Vec3;
-  if (want != v.kind) internal_error("GLSL backend declared uniform " + u.name + " with an unexpected type");
+  if (want != v.kind) bad_program("declared uniform " + u.name + " with an unexpected type");
   return v;
 }
 
-void check_job(const RenderJob& job) {
-  if (!job.module || !job.scene) throw std::invalid_argument("render job without a module or scene");
+void check_job(const SceneDesc& scene, const RenderJob& job) {
   if (job.width < 1 || job.height < 1) throw std::invalid_argument("render job with an empty image");
-  if (!job.params.empty() && job.params.size() != job.module->params.size())
+  if (!job.params.empty() && job.params.size() != scene.params.size())
     throw std::invalid_argument("render job has " + std::to_string(job.params.size()) + " param values for " +
-                                std::to_string(job.module->params.size()) + " params");
+                                std::to_string(scene.params.size()) + " params");
   if (job.max_steps < 1) throw std::invalid_argument("render job with max_steps < 1");
 }
-
 image::Image to_image(const gl::FrameOutputs& o, GlRenderStats& st) {
   image::Image img(o.width, o.height);
   img.rgba = o.color;
@@ -89,16 +79,16 @@ image::Image to_image(const gl::FrameOutputs& o, GlRenderStats& st) {
 
 }  // namespace
 
-image::Image render_glsl(const RenderJob& job, GlRenderStats* stats, const GlRenderOptions& options) {
-  check_job(job);
+image::Image render_glsl(const ShaderProgram& program, const SceneDesc& scene, const RenderJob& job,
+                         GlRenderStats* stats, const GlRenderOptions& options) {
+  check_job(scene, job);
   GlRenderStats local;
   GlRenderStats& st = stats ? *stats : local;
   st = GlRenderStats{};
 
-  const glsl::GlslProgram program = glsl::emit_glsl(*job.module, *job.scene, glsl_options(job));
   const CameraFrame frame = camera_frame(job.camera);
   std::vector<UniformValue> uniforms;
-  for (const glsl::UniformInfo& u : program.uniforms) uniforms.push_back(uniform_value(u, job, frame));
+  for (const ShaderUniform& u : program.uniforms) uniforms.push_back(uniform_value(u, scene, job, frame));
 
   const auto t0 = std::chrono::steady_clock::now();
   gl::GlContext ctx(options.api);
@@ -114,12 +104,7 @@ image::Image render_glsl(const RenderJob& job, GlRenderStats* stats, const GlRen
   draw.band_rows = options.band_rows;
   draw.progress = options.progress;
   gl::DrawStats ds;
-  gl::FrameOutputs out;
-  try {
-    out = gl::draw_program(ctx, {program.vertex, program.fragment}, uniforms, draw, &ds);
-  } catch (const gl::ShaderError& e) {
-    internal_error(std::string("the GLSL backend's program fails to build on ") + st.gl_renderer + ": " + e.what());
-  }
+  const gl::FrameOutputs out = gl::draw_program(ctx, {program.vertex, program.fragment}, uniforms, draw, &ds);
   st.compile_ms = ds.compile_ms + ds.first_draw_ms;
   st.first_draw_ms = ds.first_draw_ms;
   st.render_ms = ds.render_ms;

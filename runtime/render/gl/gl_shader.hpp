@@ -3,7 +3,7 @@
 #include <string>
 #include <utility>
 
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 namespace csg::render::gl {
 

@@ -3,8 +3,8 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/render/osmesa/egl_library.hpp"
-#include "runtime/render/osmesa/gl_binding.hpp"
+#include "runtime/render/gl/egl_library.hpp"
+#include "runtime/render/gl/gl_binding.hpp"
 
 namespace csg::render::gl {
 namespace {

@@ -1,6 +1,6 @@
 // glcorearb.h (via gl_binding.hpp) before osmesa.h, whose gl.h lacks the
 // core-profile typedefs.
-#include "runtime/render/osmesa/gl_binding.hpp"
+#include "runtime/render/gl/gl_binding.hpp"
 
 #include <GL/osmesa.h>
 

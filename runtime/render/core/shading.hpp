@@ -1,8 +1,8 @@
 #pragma once
 // The shading terms of docs/rendering.md ("Shading"): the light, the
 // environment and Blinn-Phong, in linear RGB.
-#include "compiler/ir/ir.hpp"
-#include "runtime/render/camera.hpp"
+#include "runtime/render/core/camera.hpp"
+#include "runtime/render/core/scene.hpp"
 
 namespace csg::render {
 
@@ -12,6 +12,6 @@ Vec3 light_direction(const CameraFrame& frame);
 Vec3 environment(Vec3 d);
 Vec3 reflect(Vec3 d, Vec3 n);
 // c (0.12 + 0.88 max(n.L, 0) vis) + k_s max(n.H, 0)^shininess vis, H = normalize(L - d).
-Vec3 blinn_phong(const ir::MaterialInfo& m, Vec3 n, Vec3 d, Vec3 light, double vis);
+Vec3 blinn_phong(const Material& m, Vec3 n, Vec3 d, Vec3 light, double vis);
 
 }  // namespace csg::render

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "runtime/render/osmesa/gl_loader.hpp"
+#include "runtime/render/gl/gl_loader.hpp"
 
 namespace csg::render::gl {
 

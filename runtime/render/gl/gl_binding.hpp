@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 namespace csg::render::gl {
 

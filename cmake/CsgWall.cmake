@@ -1,0 +1,31 @@
+# The runtime wall at configure time: no target defined under runtime/ may
+# link a target defined under compiler/ (or tools/), directly or through an
+# interface. tests/layout/check_wall.py checks the includes.
+function(csg_targets_under dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    csg_targets_under(${sub} more)
+    list(APPEND targets ${more})
+  endforeach()
+  set(${out} ${targets} PARENT_SCOPE)
+endfunction()
+
+function(csg_check_runtime_wall)
+  csg_targets_under(${PROJECT_SOURCE_DIR}/runtime runtime_targets)
+  foreach(t IN LISTS runtime_targets)
+    get_target_property(direct ${t} LINK_LIBRARIES)
+    get_target_property(iface ${t} INTERFACE_LINK_LIBRARIES)
+    foreach(dep IN LISTS direct iface)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" dep "${dep}")
+      if(NOT dep OR NOT TARGET ${dep})
+        continue()
+      endif()
+      get_target_property(dep_dir ${dep} SOURCE_DIR)
+      if(dep_dir MATCHES "^${PROJECT_SOURCE_DIR}/(compiler|tools)(/|$)")
+        message(FATAL_ERROR "runtime wall: ${t} (runtime/) links ${dep} (${dep_dir}); "
+                            "the compiler may use the runtime, never the reverse (docs/architecture.md)")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()

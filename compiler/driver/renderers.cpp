@@ -1,0 +1,148 @@
+#include "compiler/driver/renderers.hpp"
+
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+
+#include "compiler/backend/glsl/glsl_backend.hpp"
+#include "compiler/ir/interpreter_field.hpp"
+#include "compiler/support/internal_error.hpp"
+#include "runtime/render/gl/gl_context.hpp"
+#include "runtime/render/gl/gl_shader.hpp"
+
+namespace csg::driver {
+namespace {
+
+namespace glsl = backend::glsl;
+
+render::gl::GlApi gl_api(const std::string& name) {
+  return render::gl::parse_gl_api(name).value_or(render::gl::GlApi::Auto);
+}
+
+// The effects the program must compile in: those asked for, and material
+// transparency wherever a material has its own.
+glsl::GlslOptions glsl_options(const SceneJob& sj) {
+  const render::Effects& fx = sj.effects;
+  glsl::GlslOptions o;
+  o.shadows = fx.shadows;
+  o.reflections = fx.reflections > 0;
+  bool material_transparency = false;
+  for (const ir::MaterialInfo& m : sj.module->materials) material_transparency |= m.transparency > 0;
+  o.transparency = fx.transparency > 0 || material_transparency;
+  return o;
+}
+
+render::ShaderUniformType uniform_type(glsl::UniformType t) {
+  switch (t) {
+    case glsl::UniformType::Float: return render::ShaderUniformType::Float;
+    case glsl::UniformType::Int: return render::ShaderUniformType::Int;
+    case glsl::UniformType::Vec2: return render::ShaderUniformType::Vec2;
+    case glsl::UniformType::Vec3: return render::ShaderUniformType::Vec3;
+  }
+  internal_error("glsl: unknown uniform type");
+}
+
+render::ShaderProgram shader_program(const SceneJob& sj) {
+  const glsl::GlslProgram emitted = glsl::emit_glsl(*sj.module, *sj.scene, glsl_options(sj));
+  render::ShaderProgram p{emitted.vertex, emitted.fragment, {}};
+  for (const glsl::UniformInfo& u : emitted.uniforms) p.uniforms.push_back({u.name, uniform_type(u.type), u.param_index});
+  return p;
+}
+
+bool reference_available(const RendererOptions&, std::string*) { return true; }
+
+std::optional<Frame> reference_frame(const SceneJob& sj, const RendererOptions& options, std::ostream&) {
+  Frame f;
+  render::RenderStats st;
+  f.image = render_with_reference(sj, &st, options.threads);
+  f.render_ms = st.seconds * 1000;
+  f.capped_rays = st.capped_primary;
+  char line[256];
+  std::snprintf(line, sizeof line, "reference: %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
+                st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
+                static_cast<long long>(st.capped_rays));
+  f.summary = line;
+  return f;
+}
+
+bool glsl_available(const RendererOptions& options, std::string* why) {
+  std::string reason;
+  if (render::gl_available(gl_api(options.gl), &reason)) return true;
+  if (why) *why = "the glsl backend needs a GL 4.5 context: " + reason + " (try --backend reference)";
+  return false;
+}
+
+std::optional<Frame> glsl_frame(const SceneJob& sj, const RendererOptions& options, std::ostream& err) {
+  Frame f;
+  render::GlRenderStats st;
+  render::GlRenderOptions gl_options;
+  gl_options.api = gl_api(options.gl);
+  try {
+    f.image = render_with_glsl(sj, &st, gl_options);
+  } catch (const render::gl::GlError& e) {
+    err << "csgc: error: OpenGL (--gl " << options.gl << ") failed: " << e.what() << "\n";
+    return std::nullopt;
+  }
+  f.render_ms = st.render_ms + st.readback_ms;
+  f.compile_ms = st.compile_ms;
+  f.capped_rays = st.capped_rays;
+  char line[256];
+  std::snprintf(line, sizeof line, "glsl (%s, %s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
+                st.gl_route.c_str(), st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
+                static_cast<long long>(st.capped_rays));
+  f.summary = line;
+  return f;
+}
+
+}  // namespace
+
+image::Image render_with_reference(const SceneJob& sj, render::RenderStats* stats, unsigned threads) {
+  if (!sj.module || !sj.scene) {
+    if (stats) *stats = render::RenderStats{};
+    return {};
+  }
+  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+  return render::render_reference(*field, ir::describe_scene(*sj.module, *sj.scene), sj, stats, threads);
+}
+
+image::Image render_with_glsl(const SceneJob& sj, render::GlRenderStats* stats, const render::GlRenderOptions& options) {
+  if (!sj.module || !sj.scene) throw std::invalid_argument("render job without a module or scene");
+  const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
+  // Checked before emitting, as the renderer would, so a bad job is never blamed on the backend.
+  if (!sj.params.empty() && sj.params.size() != desc.params.size())
+    throw std::invalid_argument("render job has " + std::to_string(sj.params.size()) + " param values for " +
+                                std::to_string(desc.params.size()) + " params");
+  const render::ShaderProgram program = shader_program(sj);
+  render::GlRenderStats local;
+  render::GlRenderStats& st = stats ? *stats : local;
+  try {
+    return render::render_glsl(program, desc, sj, &st, options);
+  } catch (const render::gl::ShaderError& e) {
+    internal_error("the GLSL backend's program fails to build on " + st.gl_renderer + ": " + e.what());
+  } catch (const std::logic_error& e) {
+    if (dynamic_cast<const std::invalid_argument*>(&e)) throw;
+    internal_error(std::string("GLSL backend: ") + e.what());
+  }
+}
+
+const std::vector<Renderer>& renderers() {
+  static const std::vector<Renderer> all{
+      {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame},
+      {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
+  };
+  return all;
+}
+
+const Renderer* find_renderer(const std::string& name) {
+  for (const Renderer& r : renderers())
+    if (name == r.name) return &r;
+  return nullptr;
+}
+
+std::vector<std::string> renderer_names() {
+  std::vector<std::string> names;
+  for (const Renderer& r : renderers()) names.emplace_back(r.name);
+  return names;
+}
+
+}  // namespace csg::driver

@@ -1,0 +1,61 @@
+#pragma once
+// The renderers by name: csgc's --backend values, the conformance suite's
+// backend list, the viewer's choice. Each entry turns a SceneJob into what
+// its renderer takes (an interpreter Field and a SceneDesc, or an emitted
+// GLSL program) and renders one frame. Adding a renderer (cpu, embree) is one
+// entry here.
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/render_setup.hpp"
+#include "runtime/image/image.hpp"
+#include "runtime/render/gl/glsl_renderer.hpp"
+#include "runtime/render/reference/render_reference.hpp"
+
+namespace csg::driver {
+
+struct RendererOptions {
+  std::string gl = "auto";  // glsl: auto, osmesa or egl
+  unsigned threads = 0;     // CPU renderers: 0 is one per core
+};
+
+// One frame and its costs.
+struct Frame {
+  image::Image image;
+  double render_ms = 0;   // rendering and readback
+  double compile_ms = 0;  // shader compile and JIT (glsl only)
+  long long capped_rays = 0;  // primary rays answered by the max_steps cap
+  std::string summary;        // one line for --stats
+};
+
+struct Renderer {
+  const char* name;
+  const char* description;  // for --help
+  // Precision traits: whether it bisects in float, the unit roundoff of that
+  // arithmetic, the absolute error allowed on one sin/cos (2^-11 on the GPU).
+  bool single_precision;
+  double unit_roundoff;
+  double trig_abs;
+  // Whether it can run here; why not in `why`.
+  bool (*available)(const RendererOptions& options, std::string* why);
+  // Errors a user can act on (no GL context) are printed to err and give
+  // nullopt; a program the backend emitted that does not build is an
+  // InternalError.
+  std::optional<Frame> (*render)(const SceneJob& job, const RendererOptions& options, std::ostream& err);
+};
+
+const std::vector<Renderer>& renderers();
+const Renderer* find_renderer(const std::string& name);
+std::vector<std::string> renderer_names();
+
+// The adapters behind the entries, for tests that want a renderer's own stats.
+// An empty image when the job has no module or scene.
+image::Image render_with_reference(const SceneJob& job, render::RenderStats* stats = nullptr, unsigned threads = 0);
+// Throws std::invalid_argument on a job without module or scene (and on
+// what render_glsl rejects), InternalError when the emitted program does not build.
+image::Image render_with_glsl(const SceneJob& job, render::GlRenderStats* stats = nullptr,
+                              const render::GlRenderOptions& options = {});
+
+}  // namespace csg::driver
