@@ -11,7 +11,7 @@ add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(fuzz)
 
-# Every malformed input gets a located error in under a second (3 s under
+# Every malformed input gets a located error in under a second of CPU time (3 s under
 # the sanitizers, which run several times slower), never an internal error.
 if(CSG_SANITIZE)
   set(csg_malformed_limit 3.0)
@@ -39,7 +39,16 @@ add_test(NAME runtime_wall COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_D
                                    ${PROJECT_SOURCE_DIR})
 set_tests_properties(runtime_wall PROPERTIES LABELS layout)
 
-# The command line as scripts use it: exit codes, formats, batch queries.
+# The command line as scripts use it: exit codes, formats, batch queries,
+# rendered files (read back by csg_image_probe).
+add_executable(csg_image_probe cli/image_probe.cpp)
+target_link_libraries(csg_image_probe PRIVATE csg_image csg_defaults)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
-                          $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+                          $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS cli)
+# --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits.
+foreach(csg_cli_test sandbox_cli option_values docs)
+  add_test(NAME ${csg_cli_test} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${csg_cli_test}_test.py
+                                        $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)
+endforeach()

@@ -127,7 +127,9 @@ std::optional<PreparedRender> prepare_render(const RenderRequest& a, std::ostrea
     return std::nullopt;
   }
   PreparedRender p;
-  p.compilation = compile_file(a.file, {});
+  CompileOptions options;
+  options.sandbox_dir = a.sandbox;
+  p.compilation = compile_file(a.file, options);
   if (!p.compilation->ok()) {
     p.compilation->diags.print(err);
     return std::nullopt;

@@ -33,6 +33,7 @@ struct RenderRequest {
   double transparency = 0;
   std::string renderer = "glsl";  // a name in the registry
   std::string gl = "auto";        // the GL context of glsl: auto, osmesa or egl
+  std::string sandbox;            // non-empty: every file read must resolve inside it
 };
 
 // "512x256" -> 512, 256 (1..16384 each).

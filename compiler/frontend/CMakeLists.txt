@@ -14,6 +14,8 @@ add_library(csg_frontend STATIC
   parser.cpp
   ast.cpp
   ast_dump.cpp
+  source_printer.cpp
+  source_reader.cpp
   loader.cpp)
 target_include_directories(csg_frontend PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_frontend
@@ -23,6 +25,6 @@ target_link_libraries(csg_frontend
 # Coverage instrumentation for the libFuzzer targets (tests/fuzz); whatever
 # links the instrumented library then needs the same runtimes.
 if(CSG_BUILD_FUZZ)
-  target_compile_options(csg_frontend PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_compile_options(csg_frontend PRIVATE ${CSG_FUZZ_COMPILE_FLAGS})
   target_link_options(csg_frontend INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
