@@ -1,6 +1,5 @@
 #include "compiler/ir/builder.hpp"
 
-#include <bit>
 #include <cmath>
 #include <string>
 
@@ -13,22 +12,8 @@ Builder::Builder(Function& fn) : fn_(fn) {
   // existing function still shares values.
   for (std::size_t i = 0; i < fn_.instrs.size(); ++i) {
     const Instr& in = fn_.instrs[i];
-    Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm), in.iimm};
-    memo_.emplace(k, static_cast<ValueId>(i));
+    memo_.emplace(InstrKey::of(in), static_cast<ValueId>(i));
   }
-}
-
-std::size_t Builder::KeyHash::operator()(const Key& k) const {
-  std::uint64_t h = static_cast<std::uint64_t>(k.op) * 0x9E3779B97F4A7C15ull;
-  auto mix = [&h](std::uint64_t v) {
-    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-  };
-  mix(k.a0);
-  mix(k.a1);
-  mix(k.a2);
-  mix(k.imm_bits);
-  mix(static_cast<std::uint64_t>(k.iimm));
-  return static_cast<std::size_t>(h);
 }
 
 ValueId Builder::emit(const Instr& in) {
@@ -40,7 +25,7 @@ ValueId Builder::emit(const Instr& in) {
     CSG_CHECK(op_info(fn_.instrs[in.args[u]].op).result == want,
               std::string("operand ") + std::to_string(i) + " of '" + info.name + "' has the wrong type");
   }
-  Key k{in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm), in.iimm};
+  const InstrKey k = InstrKey::of(in);
   auto it = memo_.find(k);
   if (it != memo_.end()) return it->second;
   const auto id = static_cast<ValueId>(fn_.instrs.size());

@@ -2,8 +2,8 @@
 // Builds a Function in SSA order with hash-consing: asking twice for the same
 // op on the same operands returns the same ValueId (CSE at construction).
 // It does no folding; the passes do (see compiler/passes/pipeline.hpp).
-#include <unordered_map>
 
+#include "compiler/ir/instr_key.hpp"
 #include "compiler/ir/ir.hpp"
 
 namespace csg::ir {
@@ -27,13 +27,8 @@ class Builder {
 
  private:
   ValueId emit(const Instr& in);
-  struct Key {
-    Op op; std::uint32_t a0, a1, a2; std::uint64_t imm_bits; std::int64_t iimm;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash { std::size_t operator()(const Key& k) const; };
   Function& fn_;
-  std::unordered_map<Key, ValueId, KeyHash> memo_;
+  ValueTable memo_;
 };
 
 }  // namespace csg::ir

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "compiler/ir/liveness.hpp"
 #include "compiler/ir/scalar_ops.hpp"
 #include "compiler/support/internal_error.hpp"
 
@@ -11,19 +12,8 @@ namespace csg::ir {
 
 Tape compile_tape(const Function& fn) {
   const std::size_t n = fn.instrs.size();
-  CSG_CHECK(fn.field < n && fn.material < n, "results out of range in scene " + fn.name);
-  std::vector<bool> live(n, false);
-  live[fn.field] = live[fn.material] = true;
-  for (std::size_t i = n; i-- > 0;) {
-    if (!live[i]) continue;
-    const Instr& in = fn.instrs[i];
-    CSG_CHECK(static_cast<int>(in.op) < kOpCount, "bad op in scene " + fn.name);
-    for (int k = 0; k < op_info(in.op).arity; ++k) {
-      const ValueId a = in.args[k];
-      CSG_CHECK(a < i, "operand not defined before use in scene " + fn.name);
-      live[a] = true;
-    }
-  }
+  const ValueId roots[] = {fn.field, fn.material};
+  const std::vector<bool> live = live_values(fn, roots);
   Tape tape;
   std::vector<std::uint32_t> slot(n, 0);
   for (std::size_t i = 0; i < n; ++i) {

@@ -111,16 +111,7 @@ render::SceneDesc describe_scene(const Module& module, const Function& fn) {
   d.name = fn.name;
   std::copy_n(fn.bounds_lo, 3, d.bounds_lo);
   std::copy_n(fn.bounds_hi, 3, d.bounds_hi);
-  for (const MaterialInfo& m : module.materials) {
-    render::Material r;
-    r.name = m.name;
-    std::copy_n(m.color, 3, r.color);
-    r.specular = m.specular;
-    r.shininess = m.shininess;
-    r.reflect = m.reflect;
-    r.transparency = m.transparency;
-    d.materials.push_back(r);
-  }
+  d.materials = module.materials;
   for (const ParamInfo& p : module.params) d.params.push_back({p.name, p.default_value, p.lo, p.hi});
   return d;
 }

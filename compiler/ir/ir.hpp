@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/render/core/scene.hpp"
+
 namespace csg::ir {
 
 enum class Op : std::uint8_t {
@@ -48,14 +50,9 @@ struct ParamInfo {
   double lo = 0, hi = 0;
 };
 
-struct MaterialInfo {
-  std::string name;  // "default" for id 0
-  double color[3] = {0.8, 0.8, 0.8};
-  double specular = 0.5;
-  double shininess = 32;
-  double reflect = 0;
-  double transparency = 0;
-};
+// The renderers' material record (runtime/render/core/scene.hpp): one
+// definition on both sides of the runtime wall.
+using MaterialInfo = render::Material;
 
 struct Function {
   std::string name;  // the scene name

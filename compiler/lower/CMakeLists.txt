@@ -6,4 +6,4 @@ add_library(csg_lower STATIC
   emitter.cpp
   eval_expr.cpp
   lower.cpp)
-target_link_libraries(csg_lower PUBLIC csg_sema csg_ir csg_passes csg_support PRIVATE csg_defaults)
+target_link_libraries(csg_lower PUBLIC csg_sema csg_ir csg_support PRIVATE csg_defaults)

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "compiler/lower/lowerer.hpp"
-#include "compiler/passes/passes.hpp"
+#include "compiler/ir/liveness.hpp"
 #include "compiler/sema/binding.hpp"
 #include "compiler/support/internal_error.hpp"
 
@@ -64,7 +64,7 @@ void Lowerer::lower_scene(const fe::SceneItem& scene, std::size_t module) {
   state_ = saved;
   // Folding while emitting leaves its constant operands behind (`x^2` emits
   // the 2 before choosing pown): drop them so even unoptimized IR is lean.
-  passes::dce(fn);
+  ir::remove_dead(fn);
   module_.scenes.push_back(std::move(fn));
 }
 

@@ -3,9 +3,9 @@
 #include <cctype>
 #include <cmath>
 
+#include "compiler/driver/render_setup.hpp"
 #include "runtime/render/core/camera.hpp"
 #include "tools/csgc/batch_input.hpp"
-#include "compiler/driver/render_setup.hpp"
 
 namespace csg::cli {
 

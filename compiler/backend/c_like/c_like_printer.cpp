@@ -35,21 +35,6 @@ std::string c_point_infix(ir::Op op) {
   return "";
 }
 
-std::vector<bool> live_values(const ir::Function& fn, std::span<const ir::ValueId> roots) {
-  std::vector<bool> live(fn.instrs.size(), false);
-  for (ir::ValueId r : roots) {
-    if (r >= fn.instrs.size()) throw InternalError("c_like: result out of range");
-    live[r] = true;
-  }
-  // Operands precede users: one backward sweep closes the set.
-  for (std::size_t i = fn.instrs.size(); i-- > 0;) {
-    if (!live[i]) continue;
-    const ir::Instr& in = fn.instrs[i];
-    for (int k = 0; k < ir::op_info(in.op).arity; ++k) live[in.args[k]] = true;
-  }
-  return live;
-}
-
 std::vector<bool> ops_used(const ir::Function& fn, const std::vector<bool>& live) {
   std::vector<bool> used(static_cast<std::size_t>(ir::kOpCount), false);
   for (std::size_t i = 0; i < fn.instrs.size(); ++i)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/ir/ir.hpp"
+#include "compiler/ir/liveness.hpp"
 
 namespace csg::backend::c_like {
 
@@ -34,8 +35,9 @@ class Target {
 // that are calls in every C-like language.
 std::string c_point_infix(ir::Op op);
 
-// live[v]: value v is needed by one of `roots` (roots included).
-std::vector<bool> live_values(const ir::Function& fn, std::span<const ir::ValueId> roots);
+// live[v]: value v is needed by one of `roots` (roots included); the IR's one
+// liveness analysis (compiler/ir/liveness.hpp).
+using ir::live_values;
 
 // Which ops occur among the live values; reads_time / params_read from the same set.
 std::vector<bool> ops_used(const ir::Function& fn, const std::vector<bool>& live);
