@@ -1,5 +1,6 @@
 # Test suites, one directory each; ctest labels follow the directory names.
-set(CSG_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (reference, ia-vectors)")
+# Test data lives in the repository: the suites need nothing beside the checkout.
+set(CSG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(unit)
@@ -32,6 +33,12 @@ add_test(NAME malformed_generated
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
                  $<TARGET_FILE:csgc> ${csg_generated_dir} ${csg_malformed_limit} --min-rows 3)
 set_tests_properties(malformed_generated PROPERTIES FIXTURES_REQUIRED malformed_large LABELS malformed)
+
+# The runtime wall: nothing under runtime/ includes a compiler header
+# (cmake/CsgWall.cmake checks the link dependencies at configure time).
+add_test(NAME runtime_wall COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_wall.py
+                                   ${PROJECT_SOURCE_DIR})
+set_tests_properties(runtime_wall PROPERTIES LABELS layout)
 
 # The command line as scripts use it: exit codes, formats, batch queries,
 # rendered files (read back by csg_image_probe).

@@ -1,40 +1,19 @@
 #include "compiler/ir/builder.hpp"
 
-#include <bit>
 #include <cmath>
 #include <string>
 
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::ir {
-Builder::Key Builder::key_of(const Instr& in) {
-  return {in.op, in.args[0], in.args[1], in.args[2], std::bit_cast<std::uint64_t>(in.imm),
-          std::bit_cast<std::uint64_t>(in.lo), std::bit_cast<std::uint64_t>(in.hi), in.iimm};
-}
 
 Builder::Builder(Function& fn) : fn_(fn) {
   // Seed the memo with what fn already holds so that building on top of an
   // existing function still shares values.
   for (std::size_t i = 0; i < fn_.instrs.size(); ++i) {
     const Instr& in = fn_.instrs[i];
-    Key k = key_of(in);
-    memo_.emplace(k, static_cast<ValueId>(i));
+    memo_.emplace(InstrKey::of(in), static_cast<ValueId>(i));
   }
-}
-
-std::size_t Builder::KeyHash::operator()(const Key& k) const {
-  std::uint64_t h = static_cast<std::uint64_t>(k.op) * 0x9E3779B97F4A7C15ull;
-  auto mix = [&h](std::uint64_t v) {
-    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-  };
-  mix(k.a0);
-  mix(k.a1);
-  mix(k.a2);
-  mix(k.imm_bits);
-  mix(k.lo_bits);
-  mix(k.hi_bits);
-  mix(static_cast<std::uint64_t>(k.iimm));
-  return static_cast<std::size_t>(h);
 }
 
 ValueId Builder::emit(const Instr& in) {
@@ -46,7 +25,7 @@ ValueId Builder::emit(const Instr& in) {
     CSG_CHECK(op_info(fn_.instrs[in.args[u]].op).result == want,
               std::string("operand ") + std::to_string(i) + " of '" + info.name + "' has the wrong type");
   }
-  Key k = key_of(in);
+  const InstrKey k = InstrKey::of(in);
   auto it = memo_.find(k);
   if (it != memo_.end()) return it->second;
   const auto id = static_cast<ValueId>(fn_.instrs.size());

@@ -26,7 +26,7 @@ class Constants : public ::testing::TestWithParam<const Backend*> {
 void expect_unit_sphere(const Backend& b, const char* text) {
   Scene s = compile_text(text);
   ASSERT_NE(s.fn, nullptr);
-  const render::RenderJob job = job_for(s, kSize);
+  const driver::SceneJob job = job_for(s, kSize);
   const Rendered r = b.render(job);
   const render::CameraFrame frame = render::camera_frame(job.camera);
   const Quadric inner{{1, 1, 1}, {0, 0, 0}, 0.95 * 0.95}, outer{{1, 1, 1}, {0, 0, 0}, 1.05 * 1.05};
@@ -64,7 +64,7 @@ TEST_P(Constants, FloorBelowAnIntegerKeepsTheRadius) {
 void expect_height_field(const Backend& b, const char* text) {
   Scene s = compile_text(text);
   ASSERT_NE(s.fn, nullptr);
-  render::RenderJob job = job_for(s, kSize);
+  driver::SceneJob job = job_for(s, kSize);
   job.camera = render::Camera{{87.75, 0, 9}, {87.75, 0, 1.5}, {0, 1, 0}, 20};
   const Rendered r = b.render(job);
   const render::CameraFrame frame = render::camera_frame(job.camera);

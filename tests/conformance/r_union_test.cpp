@@ -31,7 +31,7 @@ TEST_P(RUnion, GlslMaskMatchesTheReference) {
   Scene s = compile_text(kScene);
   ASSERT_NE(s.fn, nullptr);
   const double eps = std::ldexp(1.0, GetParam());
-  render::RenderJob job = job_for(s, kSize, eps);
+  driver::SceneJob job = job_for(s, kSize, eps);
   // The sum's cancellation keeps float enclosures wide: a few grazing rays
   // need more than the default 20000 steps on glsl (under 60000, which stays
   // below llvmpipe's 65535 loop iterations per fragment group).

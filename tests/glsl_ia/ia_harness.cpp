@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "compiler/backend/glsl/prelude.hpp"
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 #include "tests/glsl_ia/ia_cases.hpp"
 #include "tests/glsl_ia/ia_reference.hpp"
 

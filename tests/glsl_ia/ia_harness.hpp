@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/render/osmesa/gl_context.hpp"
+#include "runtime/render/gl/gl_context.hpp"
 
 namespace csg::glsl_ia {
 

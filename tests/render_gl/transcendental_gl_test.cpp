@@ -16,7 +16,7 @@
 #include <string>
 
 #include "compiler/backend/glsl/prelude.hpp"
-#include "runtime/render/osmesa/gl_draw.hpp"
+#include "runtime/render/gl/gl_draw.hpp"
 #include "tests/render_gl/test_shaders.hpp"
 
 namespace csg::render::gl {

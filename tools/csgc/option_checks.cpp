@@ -3,9 +3,9 @@
 #include <cctype>
 #include <cmath>
 
-#include "runtime/render/camera.hpp"
+#include "compiler/driver/render_setup.hpp"
+#include "runtime/render/core/camera.hpp"
 #include "tools/csgc/batch_input.hpp"
-#include "tools/csgc/render_options.hpp"
 
 namespace csg::cli {
 
@@ -22,7 +22,7 @@ CLI::Validator size_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         int w = 0, h = 0;
-        return parse_size(text, w, h) ? "" : "'" + text + "': expected WxH, each 1..16384";
+        return driver::parse_size(text, w, h) ? "" : "'" + text + "': expected WxH, each 1..16384";
       },
       "WxH");
 }
@@ -30,7 +30,7 @@ CLI::Validator size_check() {
 CLI::Validator eps_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        return parse_eps(text) ? "" : "'" + text + "': expected a positive number or 2^N (|N| <= 60)";
+        return driver::parse_eps(text) ? "" : "'" + text + "': expected a positive number or 2^N (|N| <= 60)";
       },
       "EPS");
 }

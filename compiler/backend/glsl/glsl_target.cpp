@@ -134,14 +134,8 @@ std::string GlslTarget::pattern(const ir::Instr& in, Mode mode) const {
 }
 
 FloatPair flushed_enclosure(double lo, double hi) {
-  constexpr float kMin = std::numeric_limits<float>::min(), kMax = std::numeric_limits<float>::max();
-  FloatPair r{ia::float_down(lo), ia::float_up(hi)};
-  // An infinite bound toward the inside means "beyond the largest float".
-  if (std::isinf(r.lo) && r.lo > 0) r.lo = kMax;
-  if (std::isinf(r.hi) && r.hi < 0) r.hi = -kMax;
-  if (r.lo != 0 && std::abs(r.lo) < kMin) r.lo = r.lo > 0 ? 0.0f : -kMin;
-  if (r.hi != 0 && std::abs(r.hi) < kMin) r.hi = r.hi > 0 ? kMin : 0.0f;
-  return r;
+  const ia::FloatBounds r = ia::flushed_float_enclosure(lo, hi);
+  return {r.lo, r.hi};
 }
 
 // An interval constant is the tightest flush-to-zero float enclosure of the

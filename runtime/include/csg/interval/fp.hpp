@@ -76,6 +76,25 @@ inline float float_up(double d) noexcept {
   return f;
 }
 
+// The float enclosure of [lo, hi] that flush-to-zero arithmetic (GPUs)
+// keeps: a denormal bound moves outward to 0 or the smallest normal (a
+// denormal pair would collapse); an infinite bound toward the inside means
+// "beyond the largest float". The GLSL backend's constants and the GL
+// renderer's param and time uniforms both come from here.
+struct FloatBounds {
+  float lo, hi;
+};
+inline FloatBounds flushed_float_enclosure(double lo, double hi) noexcept {
+  constexpr float kMin = std::numeric_limits<float>::min(), kMax = std::numeric_limits<float>::max();
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  FloatBounds r{float_down(lo), float_up(hi)};
+  if (r.lo == kInf) r.lo = kMax;
+  if (r.hi == -kInf) r.hi = -kMax;
+  if (r.lo != 0 && r.lo < kMin && r.lo > -kMin) r.lo = r.lo > 0 ? 0.0f : -kMin;
+  if (r.hi != 0 && r.hi < kMin && r.hi > -kMin) r.hi = r.hi > 0 ? kMin : 0.0f;
+  return r;
+}
+
 namespace detail {
 // min/max with the operand order of x86 minps/maxps (second operand on ties
 // and NaN), so scalar and SIMD code pick the same signed zero.
