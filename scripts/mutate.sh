@@ -7,7 +7,7 @@
 #   scripts/mutate.sh [--list] [--no-baseline] [FAULT...]
 #
 # The copy lives in $CSG_MUTATE_DIR (default /tmp/csgc-mutate) with its own
-# build/dev; ccache (/root/.ccache.env, base dir set to the copy) makes its
+# build/dev; ccache (when installed; base dir set to the copy) makes its
 # first build cheap, later runs rebuild only what changed. Before the faults
 # the listed tests run once on the unmutated copy (the baseline): a test that
 # already fails there catches nothing. --no-baseline skips that.
@@ -103,10 +103,11 @@ for root, dirs, fs in os.walk(copy):
         if os.path.normpath(os.path.join(rel, f)) not in want:
             os.remove(os.path.join(root, f))
 ' "$src" "$copy"
-if [[ -f /root/.ccache.env ]]; then . /root/.ccache.env; fi
+if command -v ccache >/dev/null; then  # a rebuild per fault: cache what did not change
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache CCACHE_NOHASHDIR=1
+fi
 export CCACHE_BASEDIR="$copy"  # paths relative to the copy: hits from the worktree's builds
-shared=$(cd "$src/.." && pwd)/shared
-(cd "$copy" && cmake --preset dev -DCSG_SHARED_DIR="$shared" >"$logs/configure.log" 2>&1) ||
+(cd "$copy" && cmake --preset dev >"$logs/configure.log" 2>&1) ||
   { echo "configure failed: $logs/configure.log" >&2; exit 1; }
 
 build() {  # "TARGET..."
