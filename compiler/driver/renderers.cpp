@@ -77,6 +77,7 @@ std::optional<Frame> glsl_frame(const SceneJob& sj, const RendererOptions& optio
   render::GlRenderStats st;
   render::GlRenderOptions gl_options;
   gl_options.api = gl_api(options.gl);
+  gl_options.session = options.gl_session;
   try {
     f.image = render_with_glsl(sj, &st, gl_options);
   } catch (const render::gl::GlError& e) {
@@ -87,8 +88,9 @@ std::optional<Frame> glsl_frame(const SceneJob& sj, const RendererOptions& optio
   f.compile_ms = st.compile_ms;
   f.capped_rays = st.capped_rays;
   char line[256];
-  std::snprintf(line, sizeof line, "glsl (%s, %s): compile %.0f ms, render %.0f ms, readback %.0f ms, %lld capped rays",
-                st.gl_route.c_str(), st.gl_renderer.c_str(), st.compile_ms, st.render_ms, st.readback_ms,
+  std::snprintf(line, sizeof line, "glsl (%s, %s): compile %.0f ms%s, render %.0f ms, readback %.0f ms, %lld capped rays",
+                st.gl_route.c_str(), st.gl_renderer.c_str(), st.compile_ms,
+                st.program_reused ? " (program reused)" : "", st.render_ms, st.readback_ms,
                 static_cast<long long>(st.capped_rays));
   f.summary = line;
   return f;

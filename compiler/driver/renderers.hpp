@@ -19,6 +19,9 @@ namespace csg::driver {
 struct RendererOptions {
   std::string gl = "auto";  // glsl: auto, osmesa or egl
   unsigned threads = 0;     // CPU renderers: 0 is one per core
+  // glsl: when set, one context and the programs it linked serve every frame
+  // (csgc bench); made with the same --gl as `gl`.
+  render::gl::GlSession* gl_session = nullptr;
 };
 
 // One frame and its costs.

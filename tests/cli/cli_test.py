@@ -223,6 +223,9 @@ with tempfile.TemporaryDirectory() as tmp:
                                "--csv", csv, "--backend", "reference"], 0, err_has="[3/3]")
     check("bench csv rows", ["eval", "--expr", "x", "--point", str(len(open(csv).read().splitlines())), "0", "0"],
           0, out="4\n")
+    check("bench glsl links once", ["bench", SPHERE, "--size", "16x16", "--eps-sweep", "2^-4:2^-5", "--runs", "2",
+                                    "--csv", os.path.join(tmp, "g.csv"), "--backend", "glsl"], 0,
+          err_has="once for the run")
     check("bench bad sweep", ["bench", SPHERE, "--eps-sweep", "1e-3:1e-5"], 2, err_has="--eps-sweep")
 
 print(f"{count - len(failures)} passed, {len(failures)} failed")

@@ -159,6 +159,50 @@ TEST_F(GlslRenderer, OsmesaAndEglGiveBitIdenticalImages) {
   EXPECT_GT(expect_sphere(b, 1.0), 200);
 }
 
+// csgc bench's cache: one context and linked program across frames that
+// differ in uniforms only, with the same bits as a fresh context each time.
+TEST_F(GlslRenderer, ASessionLinksEachProgramOnceAndKeepsTheBits) {
+  job.width = 40;
+  job.height = 32;
+  job.effects.shadows = true;
+  const auto bits = [](const std::vector<float>& v) {
+    std::vector<std::uint32_t> out;
+    for (float x : v) out.push_back(std::bit_cast<std::uint32_t>(x));
+    return out;
+  };
+  const auto expect_same = [&](const image::Image& a, const image::Image& b) {
+    EXPECT_EQ(bits(a.rgba), bits(b.rgba));
+    EXPECT_EQ(bits(a.depth), bits(b.depth));
+    EXPECT_EQ(bits(a.normal), bits(b.normal));
+    EXPECT_EQ(a.material, b.material);
+  };
+  GlRenderOptions fresh;
+  fresh.api = gl::GlApi::OSMesa;
+  gl::GlSession session(gl::GlApi::OSMesa);
+  GlRenderOptions cached = fresh;
+  cached.session = &session;
+  GlRenderStats s1, s2, s3;
+  job.eps = 0x1p-8;
+  const image::Image coarse_fresh = driver::render_with_glsl(job, nullptr, fresh);
+  const image::Image coarse = driver::render_with_glsl(job, &s1, cached);
+  job.eps = 0x1p-14;
+  const image::Image fine_fresh = driver::render_with_glsl(job, nullptr, fresh);
+  const image::Image fine = driver::render_with_glsl(job, &s2, cached);
+  EXPECT_FALSE(s1.program_reused);
+  EXPECT_TRUE(s2.program_reused);
+  EXPECT_EQ(session.programs_built(), 1u);
+  expect_same(coarse, coarse_fresh);
+  expect_same(fine, fine_fresh);
+  EXPECT_GT(expect_sphere(fine, 1.0), 200);
+  // Another effect set is another program, linked beside the first.
+  job.effects.shadows = false;
+  const image::Image plain_fresh = driver::render_with_glsl(job, nullptr, fresh);
+  const image::Image plain = driver::render_with_glsl(job, &s3, cached);
+  EXPECT_FALSE(s3.program_reused);
+  EXPECT_EQ(session.programs_built(), 2u);
+  expect_same(plain, plain_fresh);
+}
+
 TEST_F(GlslRenderer, StatsNameTheApi) {
   GlRenderStats st;
   driver::render_with_glsl(job, &st);

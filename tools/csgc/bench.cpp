@@ -137,7 +137,10 @@ int run_bench(const BenchArgs& a) {
   auto prepared = driver::prepare_render(a.render, std::cerr);
   if (!prepared) return kUserError;
   const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
-  const driver::RendererOptions options{a.render.gl, 0};
+  // One GL context and linked program for every frame of the run: the
+  // reference and each eps differ in uniforms only.
+  render::gl::GlSession gl_session(render::gl::parse_gl_api(a.render.gl).value_or(render::gl::GlApi::Auto));
+  const driver::RendererOptions options{a.render.gl, 0, a.render.renderer == "glsl" ? &gl_session : nullptr};
   driver::SceneJob fine = prepared->job;
   render::RenderJob* job = &prepared->job;
   std::string stem = a.render.file.substr(a.render.file.find_last_of('/') + 1);
@@ -150,6 +153,8 @@ int run_bench(const BenchArgs& a) {
   std::cerr << "reference: " << a.render.renderer << " at eps 2^" << finest - 2 << "\n";
   auto ref = renderer.render(fine, options, std::cerr);
   if (!ref) return kUserError;
+  if (a.render.renderer == "glsl")
+    std::fprintf(stderr, "compile: %.0f ms, once for the run (the sweep's frames reuse the program)\n", ref->compile_ms);
 
   std::ofstream out(csv);
   if (!out) {

@@ -5,7 +5,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # The GL plumbing: contexts, loader, shader build, banded draw and readback.
 add_library(csg_gl_osmesa STATIC gl_loader.cpp gl_context.cpp osmesa_binding.cpp egl_library.cpp egl_binding.cpp
-            gl_shader.cpp gl_draw.cpp)
+            gl_shader.cpp gl_draw.cpp gl_session.cpp)
 target_include_directories(csg_gl_osmesa PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_gl_osmesa PUBLIC PkgConfig::OSMESA PRIVATE ${CMAKE_DL_LIBS} csg_defaults)
 

@@ -123,6 +123,20 @@ void read_flipped(const GlFunctions& gl, int k, int w, int h, std::vector<float>
 
 FrameOutputs draw_program(GlContext& ctx, const ShaderSources& src, const std::vector<UniformValue>& uniforms,
                           const DrawOptions& options, DrawStats* stats) {
+  if (options.width < 1 || options.height < 1) throw GlError("image size must be positive");
+  ctx.make_current();
+  const auto t0 = Clock::now();
+  GlProgram program(ctx, src);
+  const double compile_ms = ms_since(t0);
+  DrawStats local;
+  DrawStats& st = stats ? *stats : local;
+  FrameOutputs out = draw_program(ctx, program, uniforms, options, &st);
+  st.compile_ms = compile_ms;
+  return out;
+}
+
+FrameOutputs draw_program(GlContext& ctx, const GlProgram& program, const std::vector<UniformValue>& uniforms,
+                          const DrawOptions& options, DrawStats* stats) {
   const int w = options.width, h = options.height;
   if (w < 1 || h < 1) throw GlError("image size must be positive");
   ctx.make_current();
@@ -135,10 +149,6 @@ FrameOutputs draw_program(GlContext& ctx, const ShaderSources& src, const std::v
   DrawStats& st = stats ? *stats : local;
   st = DrawStats{};
 
-  auto t0 = Clock::now();
-  GlProgram program(ctx, src);
-  st.compile_ms = ms_since(t0);
-
   Target target(ctx, w, h);
   gl.UseProgram(program.id());
   set_uniforms(ctx, program.id(), uniforms, &st.skipped_uniforms);
@@ -149,7 +159,7 @@ FrameOutputs draw_program(GlContext& ctx, const ShaderSources& src, const std::v
   ctx.check("setting up the draw");
 
   // One pixel first: it pays llvmpipe's JIT, so render_ms is the rays alone.
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   gl.Scissor(0, h - 1, 1, 1);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.Finish();

@@ -54,5 +54,8 @@ struct DrawStats {
 // uniform whose kind does not match the shader's declaration).
 FrameOutputs draw_program(GlContext& ctx, const ShaderSources& src, const std::vector<UniformValue>& uniforms,
                           const DrawOptions& options, DrawStats* stats = nullptr);
+// The same with a program already linked in `ctx` (compile_ms stays 0).
+FrameOutputs draw_program(GlContext& ctx, const GlProgram& program, const std::vector<UniformValue>& uniforms,
+                          const DrawOptions& options, DrawStats* stats = nullptr);
 
 }  // namespace csg::render::gl

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -96,7 +97,8 @@ image::Image render_glsl(const ShaderProgram& program, const SceneDesc& scene, c
   for (const ShaderUniform& u : program.uniforms) uniforms.push_back(uniform_value(u, scene, job, frame));
 
   const auto t0 = std::chrono::steady_clock::now();
-  gl::GlContext ctx(options.api);
+  std::optional<gl::GlContext> own;
+  gl::GlContext& ctx = options.session ? options.session->context() : own.emplace(options.api);
   st.context_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   st.gl_renderer = ctx.renderer();
   st.gl_version = ctx.version();
@@ -109,7 +111,19 @@ image::Image render_glsl(const ShaderProgram& program, const SceneDesc& scene, c
   draw.band_rows = options.band_rows;
   draw.progress = options.progress;
   gl::DrawStats ds;
-  const gl::FrameOutputs out = gl::draw_program(ctx, {program.vertex, program.fragment}, uniforms, draw, &ds);
+  const gl::ShaderSources src{program.vertex, program.fragment};
+  gl::FrameOutputs out;
+  if (options.session) {
+    const auto t1 = std::chrono::steady_clock::now();
+    bool built = false;
+    const gl::GlProgram& linked = options.session->program(src, &built);
+    const double link_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    out = gl::draw_program(ctx, linked, uniforms, draw, &ds);
+    ds.compile_ms = built ? link_ms : 0;
+    st.program_reused = !built;
+  } else {
+    out = gl::draw_program(ctx, src, uniforms, draw, &ds);
+  }
   st.compile_ms = ds.compile_ms + ds.first_draw_ms;
   st.first_draw_ms = ds.first_draw_ms;
   st.render_ms = ds.render_ms;

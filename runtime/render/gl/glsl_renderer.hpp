@@ -9,6 +9,7 @@
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/gl/gl_context.hpp"  // osmesa_available, gl_info
+#include "runtime/render/gl/gl_session.hpp"
 #include "runtime/render/core/render_job.hpp"
 #include "runtime/render/core/scene.hpp"
 
@@ -32,6 +33,7 @@ struct ShaderProgram {
 struct GlRenderStats {
   double context_ms = 0;     // GL context creation (every route tried)
   double compile_ms = 0;     // compile + link + the first one-pixel draw (llvmpipe JIT)
+  bool program_reused = false;  // linked by an earlier render of the session: no compile + link
   double first_draw_ms = 0;  // the JIT part of compile_ms
   double render_ms = 0;      // every band of the full frame
   double readback_ms = 0;    // glReadPixels of the four outputs
@@ -46,6 +48,9 @@ struct GlRenderOptions {
   int band_rows = 128;
   gl::GlApi api = gl::GlApi::Auto;
   std::function<void(int rows_done, int rows_total)> progress;
+  // When set, its context and linked programs serve the render (api is then
+  // the session's): a program text seen before is not compiled again.
+  gl::GlSession* session = nullptr;
 };
 
 // Throws gl::ShaderError when the program does not compile or link (with
