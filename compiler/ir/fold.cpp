@@ -46,38 +46,24 @@ std::optional<double> near_value(Op op, double a, double b, std::int64_t iimm) {
   return std::nullopt;
 }
 
-// The interval library's enclosure (the box interpreter's semantics).
+// The interval library's enclosure (the box interpreter's semantics), from
+// Ops.def's interval column; truths and leaves have none.
 Intervald interval_value(Op op, Intervald a, Intervald b, std::int64_t iimm) {
+#define IA_NUM1(f) return ia::f(a)
+#define IA_NUM2(f) return ia::f(a, b)
+#define IA_POWN(f) return ia::f(a, static_cast<long>(iimm))
+#define IA_CMP(f) return Intervald::empty()
+#define IA_TRI1(f) return Intervald::empty()
+#define IA_TRI2(f) return Intervald::empty()
+#define IA_SELECT(f) return Intervald::empty()
+#define IA_LEAF return Intervald::empty()
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  case Op::id:                                                                  \
+    interval;
   switch (op) {
-    case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
-    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
-      return Intervald::empty();
-    case Op::Add: return ia::add(a, b);
-    case Op::Sub: return ia::sub(a, b);
-    case Op::Mul: return ia::mul(a, b);
-    case Op::Div: return ia::div(a, b);
-    case Op::Neg: return ia::neg(a);
-    case Op::Recip: return ia::recip(a);
-    case Op::Sqr: return ia::sqr(a);
-    case Op::Pown: return ia::pown(a, static_cast<long>(iimm));
-    case Op::Pow: return ia::pow(a, b);
-    case Op::Sqrt: return ia::sqrt(a);
-    case Op::Cbrt: return ia::cbrt(a);
-    case Op::Exp: return ia::exp(a);
-    case Op::Log: return ia::log(a);
-    case Op::Sin: return ia::sin(a);
-    case Op::Cos: return ia::cos(a);
-    case Op::Tan: return ia::tan(a);
-    case Op::Atan2: return ia::atan2(a, b);
-    case Op::Abs: return ia::abs(a);
-    case Op::Sign: return ia::sign(a);
-    case Op::Min: return ia::min(a, b);
-    case Op::Max: return ia::max(a, b);
-    case Op::Floor: return ia::floor(a);
-    case Op::Fract: return ia::fract(a);
-    case Op::Mod: return ia::mod(a, b);
+#include "compiler/ir/Ops.def"
   }
+#include "compiler/ir/ia_dispatch_undef.inc"
   return Intervald::empty();
 }
 
@@ -198,21 +184,21 @@ std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstVal
 
 std::optional<bool> fold_compare(Op op, const ConstValue& a, const ConstValue& b) {
   ia::Tri t = ia::Tri::Unknown;
+#define IA_NUM1(f) return std::nullopt
+#define IA_NUM2(f) return std::nullopt
+#define IA_POWN(f) return std::nullopt
+#define IA_CMP(f) t = ia::f(a.range, b.range); break
+#define IA_TRI1(f) return std::nullopt
+#define IA_TRI2(f) return std::nullopt
+#define IA_SELECT(f) return std::nullopt
+#define IA_LEAF return std::nullopt
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  case Op::id:                                                                  \
+    interval;
   switch (op) {
-    case Op::Lt: t = ia::lt(a.range, b.range); break;
-    case Op::Le: t = ia::le(a.range, b.range); break;
-    case Op::Gt: t = ia::gt(a.range, b.range); break;
-    case Op::Ge: t = ia::ge(a.range, b.range); break;
-    case Op::Eq: t = ia::eq(a.range, b.range); break;
-    case Op::Ne: t = ia::ne(a.range, b.range); break;
-    case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
-    case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Recip:
-    case Op::Sqr: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
-    case Op::Log: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Abs:
-    case Op::Sign: case Op::Min: case Op::Max: case Op::Floor: case Op::Fract: case Op::Mod:
-    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
-      return std::nullopt;
+#include "compiler/ir/Ops.def"
   }
+#include "compiler/ir/ia_dispatch_undef.inc"
   if (t == ia::Tri::Unknown) return std::nullopt;
   return t == ia::Tri::True;
 }

@@ -9,7 +9,8 @@ constexpr ValueType vt_F = ValueType::F;
 constexpr ValueType vt_B = ValueType::B;
 
 constexpr std::array<OpInfo, kOpCount> kOpTable = {{
-#define OP(id, name, arity, result, operands, meaning) {name, arity, vt_##result, operands, meaning},
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  {name, arity, vt_##result, operands, commutes != 0, infix, meaning},
 #include "compiler/ir/Ops.def"
 #undef OP
 }};

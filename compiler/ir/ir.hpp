@@ -13,12 +13,12 @@
 namespace csg::ir {
 
 enum class Op : std::uint8_t {
-#define OP(id, name, arity, result, operands, meaning) id,
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) id,
 #include "compiler/ir/Ops.def"
 #undef OP
 };
 inline constexpr int kOpCount = 0
-#define OP(id, name, arity, result, operands, meaning) +1
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) +1
 #include "compiler/ir/Ops.def"
 #undef OP
     ;
@@ -30,6 +30,8 @@ struct OpInfo {
   int arity;
   ValueType result;
   const char* operands;  // one of 'F'/'B' per operand
+  bool commutes;         // a op b == b op a exactly (Ops.def)
+  const char* infix;     // C-family operator spelling, "" where the op is a call
   const char* meaning;
 };
 const OpInfo& op_info(Op op);

@@ -7,16 +7,6 @@
 #include "compiler/passes/rewrite.hpp"
 
 namespace csg::passes {
-namespace {
-
-// Exactly commutative in IEEE arithmetic and over intervals. min/max are not
-// listed: at a tie they return their first operand, which matters for -0/+0.
-bool commutative(ir::Op op) {
-  return op == ir::Op::Add || op == ir::Op::Mul || op == ir::Op::Eq || op == ir::Op::Ne ||
-         op == ir::Op::And || op == ir::Op::Or;
-}
-
-}  // namespace
 
 // A duplicate is replaced by its first occurrence; dce then drops it, so a
 // second run finds nothing to do.
@@ -27,7 +17,8 @@ bool cse(ir::Function& fn) {
   for (std::size_t i = 0; i < fn.instrs.size(); ++i) {
     ir::Instr& in = fn.instrs[i];
     changed |= repl.apply(in);
-    if (commutative(in.op) && in.args[1] < in.args[0]) {
+    // Commuting ops put the lower operand first, so a + b and b + a meet.
+    if (ir::op_info(in.op).commutes && in.args[1] < in.args[0]) {
       std::swap(in.args[0], in.args[1]);
       changed = true;
     }

@@ -6,34 +6,7 @@
 
 namespace csg::backend::c_like {
 
-std::string c_point_infix(ir::Op op) {
-  using ir::Op;
-  switch (op) {
-    case Op::Add: return "$0 + $1";
-    case Op::Sub: return "$0 - $1";
-    case Op::Mul: return "$0 * $1";
-    case Op::Div: return "$0 / $1";
-    case Op::Neg: return "-$0";
-    case Op::Sqr: return "$0 * $0";
-    case Op::Lt: return "$0 < $1";
-    case Op::Le: return "$0 <= $1";
-    case Op::Gt: return "$0 > $1";
-    case Op::Ge: return "$0 >= $1";
-    case Op::Eq: return "$0 == $1";
-    case Op::Ne: return "$0 != $1";
-    case Op::And: return "$0 && $1";
-    case Op::Or: return "$0 || $1";
-    case Op::Not: return "!$0";
-    case Op::Select: return "$0 ? $1 : $2";
-    case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
-    case Op::Recip: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
-    case Op::Log: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Abs:
-    case Op::Sign: case Op::Min: case Op::Max: case Op::Floor: case Op::Fract: case Op::Mod:
-    case Op::BConst:
-      return "";
-  }
-  return "";
-}
+std::string c_point_infix(ir::Op op) { return ir::op_info(op).infix; }
 
 std::vector<bool> ops_used(const ir::Function& fn, const std::vector<bool>& live) {
   std::vector<bool> used(static_cast<std::size_t>(ir::kOpCount), false);

@@ -28,6 +28,30 @@ TEST(OpTable, EveryOpIsConsistent) {
   EXPECT_EQ(op_from_name(""), std::nullopt);
 }
 
+TEST(OpTable, FactColumnsAreConsistent) {
+  for (int i = 0; i < kOpCount; ++i) {
+    const OpInfo& info = op_info(static_cast<Op>(i));
+    // Only a binary op over like operands can swap them.
+    if (info.commutes) {
+      EXPECT_EQ(info.arity, 2) << info.name;
+      EXPECT_EQ(info.operands[0], info.operands[1]) << info.name;
+    }
+    // An infix spelling names every operand, and only those.
+    const std::string infix = info.infix;
+    if (infix.empty()) continue;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(infix.find("$" + std::to_string(k)) != std::string::npos, k < info.arity) << info.name;
+  }
+  // cse relies on these; min/max must not swap (their tie picks the first: -0/+0).
+  EXPECT_TRUE(op_info(Op::Add).commutes);
+  EXPECT_TRUE(op_info(Op::And).commutes);
+  EXPECT_FALSE(op_info(Op::Sub).commutes);
+  EXPECT_FALSE(op_info(Op::Min).commutes);
+  EXPECT_FALSE(op_info(Op::Max).commutes);
+  EXPECT_STREQ(op_info(Op::Select).infix, "$0 ? $1 : $2");
+  EXPECT_STREQ(op_info(Op::Sqrt).infix, "");
+}
+
 TEST(OpTable, OpNumbersAreStable) {
   // Saved .csgir files and tapes rely on these; append new ops at the end.
   EXPECT_EQ(static_cast<int>(Op::Const), 0);
