@@ -14,7 +14,8 @@ bool consistent(const Image& img) {
 }
 
 double angle_deg(const float* nf, const float* mf) {
-  const double n[3] = {nf[0], nf[1], nf[2]}, m[3] = {mf[0], mf[1], mf[2]};
+  const double n[3] = {static_cast<double>(nf[0]), static_cast<double>(nf[1]), static_cast<double>(nf[2])};
+  const double m[3] = {static_cast<double>(mf[0]), static_cast<double>(mf[1]), static_cast<double>(mf[2])};
   double ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   double lm = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
   if (!(ln > 0) || !(lm > 0)) return 180;  // a missing normal counts as the worst angle
@@ -46,7 +47,7 @@ CompareResult compare(const Image& a, const Image& b, const CompareOptions& opti
   for (std::size_t p = 0; p < n; ++p) {
     double pixel_color_sq = 0;
     for (std::size_t c = 0; c < 3; ++c) {
-      double d = double{a.rgba[4 * p + c]} - double{b.rgba[4 * p + c]};
+      double d = static_cast<double>(a.rgba[4 * p + c]) - static_cast<double>(b.rgba[4 * p + c]);
       pixel_color_sq += d * d;
     }
     color_sq += pixel_color_sq;
@@ -64,7 +65,7 @@ CompareResult compare(const Image& a, const Image& b, const CompareOptions& opti
       continue;
     }
     ++s.both_hit;
-    double dz = std::fabs(double{a.depth[p]} - double{b.depth[p]});
+    double dz = std::fabs(static_cast<double>(a.depth[p]) - static_cast<double>(b.depth[p]));
     if (std::isnan(dz)) dz = HUGE_VAL;  // a NaN depth is the worst mismatch
     depth_sq += dz * dz;
     s.depth_max = std::max(s.depth_max, dz);

@@ -16,7 +16,7 @@ I coordinate(double o, double d, I seg) { return I::point(o) + seg * I::point(d)
 std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min) {
   const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
-  double t0 = t_min, t1 = INFINITY;
+  double t0 = t_min, t1 = HUGE_VAL;
   for (int k = 0; k < 3; ++k) {
     if (d[k] == 0) {
       if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
