@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "compiler/frontend/loader.hpp"
+#include "tests/unit/frontend/test_util.hpp"
 
 namespace csg::fe {
 namespace {
@@ -26,16 +26,8 @@ class LoaderTest : public ::testing::Test {
     std::ofstream(p, std::ios::binary) << text;
   }
   std::optional<Program> load(const std::string& rel) { return load_program((dir_ / rel).string(), sources_, diags_); }
-  std::string errors() const {
-    std::ostringstream out;
-    diags_.print(out);
-    return out.str();
-  }
-  std::vector<DiagKind> kinds() const {
-    std::vector<DiagKind> k;
-    for (const Diagnostic& d : diags_.diagnostics()) k.push_back(d.kind);
-    return k;
-  }
+  std::string errors() const { return test::printed(diags_); }
+  std::vector<DiagKind> kinds() const { return test::kinds_of(diags_); }
 
   fs::path dir_;
   SourceManager sources_;

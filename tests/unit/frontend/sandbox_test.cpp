@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <sys/stat.h>
 
 #include "compiler/frontend/loader.hpp"
+#include "tests/unit/frontend/test_util.hpp"
 
 namespace csg::fe {
 namespace {
@@ -40,16 +40,8 @@ class SandboxTest : public ::testing::Test {
     return load_program(main.string(), sources_, diags_, options_);
   }
   std::optional<Program> load_main() { return load(box_ / "main.csg"); }
-  std::string errors() const {
-    std::ostringstream out;
-    diags_.print(out);
-    return out.str();
-  }
-  std::vector<DiagKind> kinds() const {
-    std::vector<DiagKind> k;
-    for (const Diagnostic& d : diags_.diagnostics()) k.push_back(d.kind);
-    return k;
-  }
+  std::string errors() const { return test::printed(diags_); }
+  std::vector<DiagKind> kinds() const { return test::kinds_of(diags_); }
   void expect_refused(DiagKind kind) {
     EXPECT_EQ(kinds(), std::vector<DiagKind>{kind}) << errors();
     EXPECT_EQ(errors().find(kSecret), std::string::npos) << errors();

@@ -3,6 +3,7 @@
 // as printed text and the AST dump.
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "compiler/frontend/ast_dump.hpp"
 #include "compiler/frontend/diag.hpp"
@@ -11,21 +12,25 @@
 
 namespace csg::fe::test {
 
+// The diagnostics as `csgc check` prints them, and their kinds in order.
+inline std::string printed(const DiagEngine& diags) {
+  std::ostringstream out;
+  diags.print(out);
+  return out.str();
+}
+inline std::vector<DiagKind> kinds_of(const DiagEngine& diags) {
+  std::vector<DiagKind> k;
+  for (const Diagnostic& d : diags.diagnostics()) k.push_back(d.kind);
+  return k;
+}
+
 struct Parsed {
   explicit Parsed(std::string text, std::string name = "t.csg") : file(sources.add(std::move(name), std::move(text))) {
     module = parse_module(sources, file, diags);
   }
-  std::string errors() const {
-    std::ostringstream out;
-    diags.print(out);
-    return out.str();
-  }
+  std::string errors() const { return printed(diags); }
   std::string dump() const { return dump_ast(module, sources); }
-  std::vector<DiagKind> kinds() const {
-    std::vector<DiagKind> k;
-    for (const Diagnostic& d : diags.diagnostics()) k.push_back(d.kind);
-    return k;
-  }
+  std::vector<DiagKind> kinds() const { return kinds_of(diags); }
 
   SourceManager sources;
   DiagEngine diags{sources};
