@@ -10,6 +10,7 @@ add_subdirectory(render)
 add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(glsl_ia)
+add_subdirectory(kernels)  # generated C++ kernels against the interpreter
 add_subdirectory(fuzz)
 
 # Every malformed input gets a located error in under a second of CPU time (3 s under
@@ -47,8 +48,9 @@ target_link_libraries(csg_image_probe PRIVATE csg_image csg_defaults)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
                           $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS cli)
-# --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits.
-foreach(csg_cli_test sandbox_cli option_values docs)
+# --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits;
+# compile --emit cpp's two files and its errors.
+foreach(csg_cli_test sandbox_cli option_values docs compile_cpp)
   add_test(NAME ${csg_cli_test} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${csg_cli_test}_test.py
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)

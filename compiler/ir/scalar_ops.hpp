@@ -1,60 +1,9 @@
 #pragma once
-// Point semantics of the ops on IEEE numbers, shared by the interpreter and
-// constant folding so both give the same answer. NaN rules (docs/ir.md):
-// every op propagates NaN except where IEEE 754 says otherwise (pow(NaN, 0) = 1,
-// pown(NaN, 0) = 1); ops give NaN outside their domain (Ops.def); min/max
-// propagate NaN (unlike std::fmin); comparisons with NaN are false (ne: true).
-#include <cmath>
-#include <cstdint>
-#include <limits>
+// Point semantics of the ops on IEEE numbers, shared by the interpreter,
+// constant folding and the generated C++ kernels so all give the same answer:
+// the definitions live in the runtime (csg/point_ops.hpp, docs/ir.md).
+#include "csg/point_ops.hpp"
 
 namespace csg::ir::scalar {
-
-template <class T> T nan() { return std::numeric_limits<T>::quiet_NaN(); }
-
-// At a tie the first operand wins (so min(-0, +0) = -0 and min(+0, -0) = +0).
-template <class T> T min(T a, T b) {
-  if (std::isnan(a) || std::isnan(b)) return nan<T>();
-  return b < a ? b : a;
-}
-template <class T> T max(T a, T b) {
-  if (std::isnan(a) || std::isnan(b)) return nan<T>();
-  return b > a ? b : a;
-}
-
-// -1, 1, or a itself for +-0 and NaN.
-template <class T> T sign(T a) { return a > 0 ? T(1) : a < 0 ? T(-1) : a; }
-
-// Exact for n in {-1, 0, 1, 2}; otherwise the library pow of |a| with the
-// sign fixed from the parity of n (so it stays right when n is not exact in T).
-template <class T> T pown(T a, std::int64_t n) {
-  if (n == 0) return T(1);
-  if (n == 1) return a;
-  if (n == 2) return a * a;
-  if (n == -1) return T(1) / a;
-  T r = std::pow(std::abs(a), static_cast<T>(n));
-  if ((n & 1) != 0 && std::signbit(a)) r = -r;
-  return r;
-}
-
-// The real power, on its domain a > 0 or (a = 0 and b > 0); NaN elsewhere,
-// even for an integer b (that is pown) and for pow(0, 0). Otherwise IEEE pow,
-// so pow(NaN, 0) = pow(1, NaN) = 1.
-template <class T> T pow(T a, T b) {
-  if (a < 0 || (a == 0 && !(b > 0))) return nan<T>();
-  if (a == 0) return T(0);  // also for a = -0
-  return std::pow(a, b);
-}
-
-// The angle of the point (b, a); NaN at the origin, where it has none
-// (IEEE's atan2(+-0, +-0) = +-0 or +-pi depends on zero signs, which reals lack).
-template <class T> T atan2(T a, T b) {
-  if (a == 0 && b == 0) return nan<T>();
-  if (a == 0) return std::atan2(T(0), b);  // one zero: (b < 0, -0) has angle pi, as in the box evaluator
-  return std::atan2(a, b);
-}
-
-template <class T> T fract(T a) { return a - std::floor(a); }
-template <class T> T mod(T a, T b) { return a - b * std::floor(a / b); }
-
+using namespace csg::point;
 }  // namespace csg::ir::scalar

@@ -1,8 +1,9 @@
-// csgc compile FILE --emit ast|ir|glsl [-o OUT]: show what a file becomes.
+// csgc compile FILE --emit ast|ir|glsl|cpp [-o OUT]: show what a file becomes.
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "compiler/backend/cpp/cpp_backend.hpp"
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
 #include "compiler/frontend/ast_dump.hpp"
@@ -29,6 +30,7 @@ struct CompileArgs {
   double transparency = 0;
   bool reflections_given = false, transparency_given = false;
   bool no_outward_rounding = false;
+  std::string prefix;  // --emit cpp: the kernel symbol's suffix
 };
 
 // One scene (driver::select_scene: the named one, else main, else the only
@@ -59,6 +61,30 @@ int emit_glsl(driver::Compilation& c, const CompileArgs& a) {
   return kOk;
 }
 
+// --emit cpp: -o OUT writes OUT.hpp and OUT.cpp (OUT may end in .hpp or
+// .cpp: the same pair). Both are written before either is moved into place.
+int emit_cpp(driver::Compilation& c, const CompileArgs& a) {
+  const ir::Function* f = driver::select_scene(c, a.scene);
+  if (!f) {
+    c.diags.print(std::cerr);
+    return kUserError;
+  }
+  std::string base = a.output;
+  for (const char* ext : {".hpp", ".cpp"})
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ext) == 0) base.resize(base.size() - 4);
+  const std::string header_path = base + ".hpp", source_path = base + ".cpp";
+  const std::size_t slash = header_path.find_last_of('/');
+  const std::string header_name = slash == std::string::npos ? header_path : header_path.substr(slash + 1);
+  backend::cpp::CppOptions o;
+  o.prefix = a.prefix;
+  const backend::cpp::CppSources src = backend::cpp::emit_cpp(*c.module, *f, o, header_name);
+  OutputFile header(header_path), source(source_path);
+  if (!header.ok() || !source.ok()) return kUserError;
+  header.stream() << src.header;
+  source.stream() << src.source;
+  return header.close() && source.close() ? kOk : kUserError;
+}
+
 int run_compile(const CompileArgs& a) {
   driver::CompileOptions opts;
   opts.sandbox_dir = a.sandbox;
@@ -71,6 +97,7 @@ int run_compile(const CompileArgs& a) {
     return kUserError;
   }
   if (a.emit == "glsl") return emit_glsl(*c, a);
+  if (a.emit == "cpp") return emit_cpp(*c, a);
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;
   if (a.emit == "ast") {
@@ -100,8 +127,9 @@ Runner add_compile_command(CLI::App& app) {
   cmd->add_option("file", a->file, "The .csg file (or .csgir)")->required();
   cmd->add_option("--emit", a->emit,
                   "What to print: ast, ir, or glsl (the ray-casting fragment shader of one scene; "
-                  "with -o OUT the vertex shader goes to OUT.vert)")
-      ->check(CLI::IsMember({"ast", "ir", "glsl"}))->capture_default_str();
+                  "with -o OUT the vertex shader goes to OUT.vert), or cpp (the C++ kernel of one scene: "
+                  "-o OUT writes OUT.hpp and OUT.cpp)")
+      ->check(CLI::IsMember({"ast", "ir", "glsl", "cpp"}))->capture_default_str();
   cmd->add_option("-o,--output", a->output, "Write to this file instead of standard output");
   cmd->add_option("--scene", a->scene,
                   "Only this scene (ir), or the scene to compile (glsl; default: main, else the only one)");
@@ -115,10 +143,27 @@ Runner add_compile_command(CLI::App& app) {
       ->check(finite_number_check() & CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-outward-rounding", a->no_outward_rounding,
                 "glsl: drop the interval widening (unsound; only to measure the cost of soundness)");
+  cmd->add_option("--prefix", a->prefix,
+                  "cpp: the kernel's symbol is csg_kernel_PREFIX (default: the scene name, sanitized)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const bool ok = !v.empty() && v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                              "0123456789_") == std::string::npos;
+            return ok ? std::string() : "the prefix must be letters, digits and _";
+          },
+          "[A-Za-z0-9_]+", "prefix"));
   cmd->add_flag("--no-opt", a->no_opt, "Print the IR as lowered, before the passes");
   cmd->add_flag("--dump-passes", a->dump_passes, "Print the IR after each pass to standard error");
   add_sandbox_option(*cmd, a->sandbox);
   return [a, cmd] {
+    if (a->emit == "cpp" && a->output.empty()) {
+      std::cerr << "csgc: error: --emit cpp writes two files: give -o OUT (OUT.hpp and OUT.cpp)\n";
+      return static_cast<int>(kUsageError);
+    }
+    if (a->emit != "cpp" && !a->prefix.empty()) {
+      std::cerr << "csgc: error: --prefix is for --emit cpp\n";
+      return static_cast<int>(kUsageError);
+    }
     a->reflections_given = cmd->count("--reflections") > 0;
     a->transparency_given = cmd->count("--transparency") > 0;
     return run_compile(*a);

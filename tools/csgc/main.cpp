@@ -4,13 +4,14 @@
 #include <string>
 
 #include "compiler/support/internal_error.hpp"
+#include "compiler/support/version.hpp"
 #include "tools/csgc/commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace csg::cli;
   CLI::App app{"csgc: a compiler for implicit surfaces and CSG (.csg files)", "csgc"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "csgc 0.1.0");
+  app.set_version_flag("--version", std::string("csgc ") + csg::kCsgcVersion);
   Runner check = add_check_command(app);
   Runner compile = add_compile_command(app);
   Runner eval = add_eval_command(app);

@@ -3,10 +3,11 @@
 find_program(CSG_GLSLANG_VALIDATOR glslangValidator)
 add_executable(csg_backend_tests
   c_like_printer_test.cpp
+  cpp_selection_test.cpp
   glsl_prelude_test.cpp
   glsl_selection_test.cpp
   glsl_validate_test.cpp)
-target_link_libraries(csg_backend_tests PRIVATE csg_backend_glsl csg_driver GTest::gtest_main csg_defaults)
+target_link_libraries(csg_backend_tests PRIVATE csg_backend_glsl csg_backend_cpp csg_driver GTest::gtest_main csg_defaults)
 target_compile_definitions(csg_backend_tests PRIVATE
   CSG_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}"
   CSG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,0 +1,103 @@
+// Forward-mode dual numbers over x, y, z for the gradients of generated
+// kernels: the interpreter's GradientEvaluator op for op (docs/ir.md,
+// "Gradients"), so values and partials are the same bits. Header-only, C++17.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "csg/point_ops.hpp"
+
+namespace csg::dual {
+
+template <class T> struct Dual {
+  T v, dx, dy, dz;
+};
+
+template <class T> inline Dual<T> konst(T value) noexcept { return {value, T(0), T(0), T(0)}; }
+template <class T> inline Dual<T> var_x(T value) noexcept { return {value, T(1), T(0), T(0)}; }
+template <class T> inline Dual<T> var_y(T value) noexcept { return {value, T(0), T(1), T(0)}; }
+template <class T> inline Dual<T> var_z(T value) noexcept { return {value, T(0), T(0), T(1)}; }
+
+// k * d, with 0 * anything = 0, so a constant operand's zero derivative does
+// not turn into NaN where k is infinite.
+template <class T> inline Dual<T> scale(const Dual<T>& d, T k, T value) noexcept {
+  const auto m = [k](T e) { return e == T(0) ? T(0) : e * k; };
+  return {value, m(d.dx), m(d.dy), m(d.dz)};
+}
+template <class T> inline Dual<T> sum(const Dual<T>& p, const Dual<T>& q, T value) noexcept {
+  return {value, p.dx + q.dx, p.dy + q.dy, p.dz + q.dz};
+}
+
+template <class T> inline Dual<T> add(Dual<T> a, Dual<T> b) noexcept { return sum(a, b, a.v + b.v); }
+template <class T> inline Dual<T> sub(Dual<T> a, Dual<T> b) noexcept {
+  return sum(a, scale(b, T(-1), T(0)), a.v - b.v);
+}
+template <class T> inline Dual<T> mul(Dual<T> a, Dual<T> b) noexcept {
+  return sum(scale(a, b.v, T(0)), scale(b, a.v, T(0)), a.v * b.v);
+}
+template <class T> inline Dual<T> div(Dual<T> a, Dual<T> b) noexcept {
+  const T q = a.v / b.v;
+  return sum(scale(a, T(1) / b.v, T(0)), scale(b, -q / b.v, T(0)), q);
+}
+template <class T> inline Dual<T> neg(Dual<T> a) noexcept { return scale(a, T(-1), -a.v); }
+template <class T> inline Dual<T> recip(Dual<T> a) noexcept { return scale(a, T(-1) / (a.v * a.v), T(1) / a.v); }
+template <class T> inline Dual<T> sqr(Dual<T> a) noexcept { return scale(a, T(2) * a.v, a.v * a.v); }
+template <class T> inline Dual<T> pown(Dual<T> a, std::int64_t n) noexcept {
+  return scale(a, n == 0 ? T(0) : static_cast<T>(n) * point::pown(a.v, n - 1), point::pown(a.v, n));
+}
+// d(a^b) = b a^(b-1) da + a^b ln(a) db; each term only where its operand varies.
+template <class T> inline Dual<T> pow(Dual<T> a, Dual<T> b) noexcept {
+  const T p = point::pow(a.v, b.v);
+  return sum(scale(a, b.v * point::pow(a.v, b.v - T(1)), T(0)), scale(b, p * std::log(a.v), T(0)), p);
+}
+template <class T> inline Dual<T> sqrt(Dual<T> a) noexcept {
+  const T q = std::sqrt(a.v);
+  return scale(a, T(1) / (T(2) * q), q);
+}
+template <class T> inline Dual<T> cbrt(Dual<T> a) noexcept {
+  const T q = std::cbrt(a.v);
+  return scale(a, T(1) / (T(3) * q * q), q);
+}
+template <class T> inline Dual<T> exp(Dual<T> a) noexcept {
+  const T e = std::exp(a.v);
+  return scale(a, e, e);
+}
+template <class T> inline Dual<T> log(Dual<T> a) noexcept { return scale(a, T(1) / a.v, std::log(a.v)); }
+template <class T> inline Dual<T> sin(Dual<T> a) noexcept { return scale(a, std::cos(a.v), std::sin(a.v)); }
+template <class T> inline Dual<T> cos(Dual<T> a) noexcept { return scale(a, -std::sin(a.v), std::cos(a.v)); }
+template <class T> inline Dual<T> tan(Dual<T> a) noexcept {
+  const T q = std::tan(a.v);
+  return scale(a, T(1) + q * q, q);
+}
+// atan2(a, b): d = (b da - a db) / (a^2 + b^2)
+template <class T> inline Dual<T> atan2(Dual<T> a, Dual<T> b) noexcept {
+  const T den = a.v * a.v + b.v * b.v;
+  return sum(scale(a, b.v / den, T(0)), scale(b, -a.v / den, T(0)), point::atan2(a.v, b.v));
+}
+template <class T> inline Dual<T> abs(Dual<T> a) noexcept {
+  return scale(a, a.v > 0 ? T(1) : a.v < 0 ? T(-1) : T(0), std::abs(a.v));
+}
+template <class T> inline Dual<T> sign(Dual<T> a) noexcept { return konst(point::sign(a.v)); }
+// At a tie the first operand's derivative.
+template <class T> inline Dual<T> min(Dual<T> a, Dual<T> b) noexcept {
+  Dual<T> r = b.v < a.v ? b : a;
+  r.v = point::min(a.v, b.v);
+  return r;
+}
+template <class T> inline Dual<T> max(Dual<T> a, Dual<T> b) noexcept {
+  Dual<T> r = b.v > a.v ? b : a;
+  r.v = point::max(a.v, b.v);
+  return r;
+}
+template <class T> inline Dual<T> floor(Dual<T> a) noexcept { return konst(std::floor(a.v)); }
+template <class T> inline Dual<T> fract(Dual<T> a) noexcept {
+  Dual<T> r = a;
+  r.v = point::fract(a.v);
+  return r;
+}
+template <class T> inline Dual<T> mod(Dual<T> a, Dual<T> b) noexcept {
+  return sum(a, scale(b, -std::floor(a.v / b.v), T(0)), point::mod(a.v, b.v));
+}
+
+}  // namespace csg::dual
