@@ -1,1 +1,2 @@
 add_subdirectory(interval)
+add_subdirectory(emit_cpp)  # emit_cpp_times: what csgc compile --emit cpp costs per scene

@@ -110,6 +110,7 @@ class Emitter {
  private:
   bool is_condition() const { return fn_.surface != fn_.field; }
   bool separate_surface() const { return fn_.surface != fn_.field; }
+  bool constant_material() const { return fn_.instrs[fn_.material].op == Op::Const; }
   void includes(std::ostream& os) const;
   void functions(std::ostream& os) const;
   void entries(std::ostream& os) const;
@@ -143,7 +144,7 @@ void Emitter::includes(std::ostream& os) const {
   os << "#include \"" << header_file_ << "\"\n\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n";
   os << "#include <limits>\n\n";
   if (any_op(ops, {Op::Pown, Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt}))
-    os << "#include \"csg/interval/elementary.hpp\"\n";
+    os << "#include \"csg/interval/elementary.hpp\"\n#include \"csg/interval/simd_elementary.hpp\"\n";
   os << "#include \"csg/dual.hpp\"\n#include \"csg/kernel_support.hpp\"\n#include \"csg/kernel_support8.hpp\"\n";
   if (any_op(ops, {Op::Pown, Op::Pow, Op::Atan2, Op::Sign, Op::Min, Op::Max, Op::Fract, Op::Mod}))
     os << "#include \"csg/point_ops.hpp\"\n";
@@ -157,7 +158,8 @@ void Emitter::functions(std::ostream& os) const {
   print_function(os, fn_, fn_.field, Flavour::Box8F, "I8", "field_box8_f", "I8", "double");
   print_function(os, fn_, fn_.field, Flavour::DualD, "Dd", "field_dual_d", "double", "double");
   print_function(os, fn_, fn_.field, Flavour::DualF, "Df", "field_dual_f", "float", "float");
-  print_function(os, fn_, fn_.material, Flavour::PointD, "double", "material_point_d", "double", "double");
+  if (!constant_material())
+    print_function(os, fn_, fn_.material, Flavour::PointD, "double", "material_point_d", "double", "double");
   if (separate_surface())
     print_function(os, fn_, fn_.surface, Flavour::PointD, "double", "surface_point_d", "double", "double");
 }
@@ -220,7 +222,16 @@ void Emitter::entries(std::ostream& os) const {
   };
   gradients("gradients_d", "double", "field_dual_d", "t");
   gradients("gradients_f", "float", "field_dual_f", "static_cast<float>(t)");
-  batch("materials_d", "double", "material_point_d");
+  if (constant_material()) {
+    // One material everywhere: no material code, the id itself.
+    os << "void materials_d(std::size_t n, [[maybe_unused]] const double* x, [[maybe_unused]] const double* y,\n"
+       << "                 [[maybe_unused]] const double* z, [[maybe_unused]] double t,\n"
+       << "                 [[maybe_unused]] const double* params, double* out) {\n"
+       << "  for (std::size_t i = 0; i < n; ++i) out[i] = " << double_literal(fn_.instrs[fn_.material].imm)
+       << ";\n}\n\n";
+  } else {
+    batch("materials_d", "double", "material_point_d");
+  }
   if (separate_surface()) batch("surface_points_d", "double", "surface_point_d");
   if (is_condition()) {
     // h >= 0 whose zero set is the condition: certainly false where h > 0 on

@@ -2,7 +2,7 @@
 // 8 into Interval8f, lane by lane as the scalar calls read them.
 #pragma once
 
-#include "csg/interval_simd.hpp"
+#include "csg/interval/simd_core.hpp"
 #include "csg/kernel_support.hpp"
 
 namespace csg::kernel {

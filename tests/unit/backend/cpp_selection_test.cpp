@@ -29,6 +29,7 @@ TEST(CppSelection, SphereHasOnlyArithmetic) {
   const std::string s = emit(kSphere).source;
   for (const char* absent : {"elementary.hpp", "point_ops.hpp", "csg::point::", "ia::sin", "std::sin", "ia::pown",
                              "ia::div", "ia::select", "ia::min", "params[", "kParams", "condition_box_d(",
+                             "material_point_d", "simd_elementary.hpp",
                              "enclose_d(t)", "enclose_f(t)"})
     EXPECT_FALSE(contains(s, absent)) << absent;
   for (const char* present : {"#include \"k.hpp\"", "ia::sqr(", "ia::add(", "ia::sub(", "dual::sqr(",
@@ -54,6 +55,15 @@ TEST(CppSelection, PowersAndMinMaxUsePointOps) {
   EXPECT_TRUE(contains(s, "ia::pown("));
   EXPECT_TRUE(contains(s, "csg::point::min("));
   EXPECT_TRUE(contains(s, "ia::max("));
+}
+
+TEST(CppSelection, MaterialCodeOnlyWithMaterials) {
+  const std::string painted = emit("import primitives;\nlet red = material(color: vec3(1, 0, 0));\n"
+                                   "scene main = paint(sphere(r: 1), red) | sphere(r: 1, center: vec3(1, 0, 0));")
+                                  .source;
+  EXPECT_TRUE(contains(painted, "double material_point_d("));
+  EXPECT_TRUE(contains(painted, "{\"red\", {0x1p+0, 0x0p+0, 0x0p+0}"));
+  EXPECT_TRUE(contains(emit(kSphere).source, "out[i] = 0x0p+0;"));
 }
 
 TEST(CppSelection, ConditionScenesHaveConditionBox) {

@@ -1,0 +1,26 @@
+// The libm-based functions of Interval8f (exp log sin cos tan cbrt pown pow
+// atan2): the scalar Intervalf code per lane (see csg/interval_simd.hpp).
+#pragma once
+
+#include "csg/interval/elementary.hpp"
+#include "csg/interval/simd_core.hpp"
+
+namespace csg::ia {
+
+inline Interval8f exp(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return exp(v); }); }
+inline Interval8f log(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return log(v); }); }
+inline Interval8f sin(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return sin(v); }); }
+inline Interval8f cos(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return cos(v); }); }
+inline Interval8f tan(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return tan(v); }); }
+inline Interval8f cbrt(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return cbrt(v); }); }
+inline Interval8f pown(Interval8f x, long n) noexcept {
+  return detail8::map1(x, [n](Intervalf v) { return pown(v, n); });
+}
+inline Interval8f pow(Interval8f x, Interval8f y) noexcept {
+  return detail8::map2(x, y, [](Intervalf a, Intervalf b) { return pow(a, b); });
+}
+inline Interval8f atan2(Interval8f y, Interval8f x) noexcept {
+  return detail8::map2(y, x, [](Intervalf a, Intervalf b) { return atan2(a, b); });
+}
+
+}  // namespace csg::ia
