@@ -55,3 +55,12 @@ foreach(csg_cli_test sandbox_cli option_values docs compile_cpp)
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)
 endforeach()
+
+# examples/embed built as outside projects against a temporary install (find_package(csgc)).
+add_test(NAME embed_examples COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_test.py
+                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csgc>
+                                     ${CMAKE_COMMAND} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER})
+set_tests_properties(embed_examples PROPERTIES LABELS embed TIMEOUT 300)
+add_test(NAME depfile COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_test.py
+                              $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(depfile PROPERTIES LABELS cli)

@@ -9,6 +9,7 @@
 #include "compiler/frontend/ast_dump.hpp"
 #include "compiler/ir/printer.hpp"
 #include "tools/csgc/commands.hpp"
+#include "tools/csgc/depfile.hpp"
 #include "tools/csgc/option_checks.hpp"
 #include "tools/csgc/output.hpp"
 #include "tools/csgc/sandbox_option.hpp"
@@ -31,6 +32,7 @@ struct CompileArgs {
   bool reflections_given = false, transparency_given = false;
   bool no_outward_rounding = false;
   std::string prefix;  // --emit cpp: the kernel symbol's suffix
+  std::string depfile;  // --depfile: the files read, for build systems
 };
 
 // One scene (driver::select_scene: the named one, else main, else the only
@@ -58,6 +60,7 @@ int emit_glsl(driver::Compilation& c, const CompileArgs& a) {
     vert.stream() << prog.vertex;
     if (!vert.close()) return kUserError;
   }
+  if (!a.depfile.empty() && !write_depfile(a.depfile, a.output, c)) return kUserError;
   return kOk;
 }
 
@@ -82,7 +85,9 @@ int emit_cpp(driver::Compilation& c, const CompileArgs& a) {
   if (!header.ok() || !source.ok()) return kUserError;
   header.stream() << src.header;
   source.stream() << src.source;
-  return header.close() && source.close() ? kOk : kUserError;
+  if (!header.close() || !source.close()) return kUserError;
+  if (!a.depfile.empty() && !write_depfile(a.depfile, source_path, c)) return kUserError;
+  return kOk;
 }
 
 int run_compile(const CompileArgs& a) {
@@ -116,7 +121,9 @@ int run_compile(const CompileArgs& a) {
     }
     ir::print_module(out.stream(), m);
   }
-  return out.close() ? kOk : kUserError;
+  if (!out.close()) return kUserError;
+  if (!a.depfile.empty() && !write_depfile(a.depfile, a.output, *c)) return kUserError;
+  return kOk;
 }
 
 }  // namespace
@@ -154,8 +161,15 @@ Runner add_compile_command(CLI::App& app) {
           "[A-Za-z0-9_]+", "prefix"));
   cmd->add_flag("--no-opt", a->no_opt, "Print the IR as lowered, before the passes");
   cmd->add_flag("--dump-passes", a->dump_passes, "Print the IR after each pass to standard error");
+  cmd->add_option("--depfile", a->depfile,
+                  "Also write a Make-style depfile: the output depends on the main file and every imported "
+                  "file (for CMake's DEPFILE; needs -o)");
   add_sandbox_option(*cmd, a->sandbox);
   return [a, cmd] {
+    if (!a->depfile.empty() && a->output.empty()) {
+      std::cerr << "csgc: error: --depfile names the output's dependencies: give -o OUT\n";
+      return static_cast<int>(kUsageError);
+    }
     if (a->emit == "cpp" && a->output.empty()) {
       std::cerr << "csgc: error: --emit cpp writes two files: give -o OUT (OUT.hpp and OUT.cpp)\n";
       return static_cast<int>(kUsageError);
