@@ -3,3 +3,4 @@
 add_subdirectory(core)       # csg_render_core: camera, job, shading, Field, SceneDesc
 add_subdirectory(reference)  # csg_render_reference: scalar CPU ray caster over a Field
 add_subdirectory(gl)         # csg_render_glsl: an emitted GLSL program run headless (OSMesa or EGL)
+add_subdirectory(kernel)     # csg_render_kernel: loads compiled kernels (csg/kernel.h) as a Field

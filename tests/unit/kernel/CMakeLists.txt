@@ -3,3 +3,29 @@ add_library(test_kernel_h_c99 OBJECT kernel_h_c99.c)
 set_target_properties(test_kernel_h_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(test_kernel_h_c99 PRIVATE -Wall -Wextra -Werror -pedantic-errors)
 target_link_libraries(test_kernel_h_c99 PRIVATE csg_runtime_headers)
+
+# The loader (runtime/render/kernel) against a hand-written C kernel, apart
+# from the generator: the fixture as a .so, as a static library, and built
+# for another ABI version or with a short descriptor (both refused).
+function(csg_kernel_fixture name type)
+  add_library(${name} ${type} fixture_sphere.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                           POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror -ffp-contract=off)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  target_link_libraries(${name} PRIVATE csg_runtime_headers m)
+endfunction()
+csg_kernel_fixture(test_kernel_fixture MODULE CSG_KERNEL_SHARED)
+csg_kernel_fixture(test_kernel_fixture_abi2 MODULE CSG_KERNEL_SHARED FIXTURE_ABI_VERSION=2)
+csg_kernel_fixture(test_kernel_fixture_short MODULE CSG_KERNEL_SHARED FIXTURE_STRUCT_SIZE=16)
+csg_kernel_fixture(test_kernel_fixture_static STATIC)
+
+add_executable(csg_kernel_loader_tests kernel_loader_test.cpp)
+target_link_libraries(csg_kernel_loader_tests PRIVATE csg_render_kernel test_kernel_fixture_static csg_defaults
+                                              GTest::gtest_main)
+target_compile_definitions(csg_kernel_loader_tests PRIVATE
+  CSG_FIXTURE_SO="$<TARGET_FILE:test_kernel_fixture>"
+  CSG_FIXTURE_ABI2_SO="$<TARGET_FILE:test_kernel_fixture_abi2>"
+  CSG_FIXTURE_SHORT_SO="$<TARGET_FILE:test_kernel_fixture_short>")
+add_dependencies(csg_kernel_loader_tests test_kernel_fixture test_kernel_fixture_abi2 test_kernel_fixture_short)
+gtest_discover_tests(csg_kernel_loader_tests PROPERTIES LABELS kernel)
