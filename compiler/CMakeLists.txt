@@ -7,3 +7,4 @@ add_subdirectory(sema)      # csg_sema: names and types
 add_subdirectory(lower)     # csg_lower: AST -> IR
 add_subdirectory(driver)    # csg_driver: file -> optimized IR, used by tools
 add_subdirectory(backend)   # csg_backend_glsl (and later C++): IR -> source
+add_subdirectory(kernel_build)  # csg_kernel_build: kernel source -> .so/.o/.a, cached

@@ -29,3 +29,8 @@ target_compile_definitions(csg_kernel_loader_tests PRIVATE
   CSG_FIXTURE_SHORT_SO="$<TARGET_FILE:test_kernel_fixture_short>")
 add_dependencies(csg_kernel_loader_tests test_kernel_fixture test_kernel_fixture_abi2 test_kernel_fixture_short)
 gtest_discover_tests(csg_kernel_loader_tests PROPERTIES LABELS kernel)
+
+add_executable(csg_kernel_build_tests kernel_build_test.cpp)
+target_link_libraries(csg_kernel_build_tests PRIVATE csg_kernel_build csg_render_kernel csg_defaults GTest::gtest_main)
+target_compile_definitions(csg_kernel_build_tests PRIVATE CSG_FIXTURE_C="${CMAKE_CURRENT_SOURCE_DIR}/fixture_sphere.c")
+gtest_discover_tests(csg_kernel_build_tests PROPERTIES LABELS kernel)
