@@ -11,6 +11,7 @@
 
 #include "compiler/driver/driver.hpp"
 #include "compiler/driver/render_setup.hpp"
+#include "compiler/ir/interpreter_field.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/evaluator.hpp"
@@ -140,8 +141,8 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "csgc: error: " << error << "\n";
     return kUserError;
   }
-  Evaluator ev(*c->module, *scene, a.precision == "float" ? Precision::Float : Precision::Double,
-               std::move(*params), a.t);
+  Evaluator ev(ir::interpreter_field(*c->module, *scene, a.t, *params), ir::describe_scene(*c->module, *scene),
+               a.precision == "float" ? Precision::Float : Precision::Double);
   if (!a.point.empty()) {
     print_point_result(ev, a, a.point[0], a.point[1], a.point[2]);
     return kOk;

@@ -1,12 +1,12 @@
 #pragma once
-// The interpreter behind `csgc eval`, set up once for a scene, a precision,
-// parameter values and a time, then asked many queries.
+// What `csgc eval` queries: a scene's render::Field (the interpreter's, or a
+// compiled kernel's), set up once for a precision, params and a time, then
+// asked many queries.
 #include <memory>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "compiler/ir/ir.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/core/scene.hpp"
 
 namespace csg::cli {
 
@@ -22,8 +22,8 @@ struct BoxResult {
 
 class Evaluator {
  public:
-  Evaluator(const ir::Module& m, const ir::Function& scene, Precision precision, std::vector<double> params,
-            double t);
+  // `field` already bound to the time and params (Field::set_inputs).
+  Evaluator(std::unique_ptr<render::Field> field, render::SceneDesc scene, Precision precision);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
@@ -31,11 +31,13 @@ class Evaluator {
   double value(double x, double y, double z) const;
   Gradient gradient(double x, double y, double z) const;
   BoxResult box(double x0, double x1, double y0, double y1, double z0, double z1) const;
+  // The material in double precision (the Field has no float materials).
   std::string material_name(double x, double y, double z) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<render::Field> field_;  // queries use its scratch
+  render::SceneDesc scene_;
+  Precision precision_;
 };
 
 }  // namespace csg::cli
