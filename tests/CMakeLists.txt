@@ -55,3 +55,7 @@ foreach(csg_cli_test sandbox_cli option_values docs compile_cpp)
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)
 endforeach()
+# csgc build and eval --backend kernel: the cache, compiler errors, kernel against interpreter.
+add_test(NAME kernel_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernel_cli_test.py
+                                 $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")

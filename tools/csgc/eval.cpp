@@ -1,4 +1,4 @@
-// csgc eval: the reference interpreter from the command line, at points,
+// csgc eval: the reference interpreter (or a built kernel) from the command line, at points,
 // over boxes (interval arithmetic) and for gradients, one query or a batch.
 #include <cinttypes>
 #include <cmath>
@@ -12,6 +12,9 @@
 #include "compiler/driver/driver.hpp"
 #include "compiler/driver/render_setup.hpp"
 #include "compiler/ir/interpreter_field.hpp"
+#include "compiler/kernel_build/scene_kernel.hpp"
+#include "compiler/support/internal_error.hpp"
+#include "runtime/render/kernel/kernel_field.hpp"
 #include "tools/csgc/batch_input.hpp"
 #include "tools/csgc/commands.hpp"
 #include "tools/csgc/evaluator.hpp"
@@ -33,6 +36,7 @@ struct EvalArgs {
   std::vector<std::string> params;
   std::string precision = "double";
   std::string sandbox;
+  std::string backend = "interp";
 };
 
 // %.17g, except that every NaN prints as "nan" (printf shows its sign bit).
@@ -105,6 +109,31 @@ int run_batch(const Evaluator& ev, const EvalArgs& a, const std::string& path, b
   return kOk;
 }
 
+// The interpreter's Field, or (--backend kernel) the scene built through the
+// kernel cache into a .so and loaded. Null after printing a setup error.
+std::unique_ptr<Evaluator> make_evaluator(const ir::Module& m, const ir::Function& scene, const EvalArgs& a,
+                                          const std::vector<double>& params) {
+  const Precision precision = a.precision == "float" ? Precision::Float : Precision::Double;
+  if (a.backend == "interp")
+    return std::make_unique<Evaluator>(ir::interpreter_field(m, scene, a.t, params), ir::describe_scene(m, scene),
+                                       precision);
+  kbuild::CachedKernel built;
+  try {
+    built = kbuild::build_scene(m, scene, "", kbuild::OutputKind::SharedObject);
+  } catch (const kbuild::BuildError& e) {
+    std::cerr << "csgc: error: " << e.what() << "\n";
+    return nullptr;
+  }
+  std::shared_ptr<const render::Kernel> k;
+  try {
+    k = render::Kernel::load(built.path);
+  } catch (const render::KernelError& e) {
+    internal_error(std::string("the kernel csgc just built does not load: ") + e.what());
+  }
+  return std::make_unique<Evaluator>(render::kernel_field(k, a.t, params), render::kernel_scene(k->descriptor()),
+                                     precision);
+}
+
 int run_eval(const EvalArgs& a) {
   int modes = !a.point.empty() + !a.box.empty() + !a.points_file.empty() + !a.boxes_file.empty();
   if (modes != 1) {
@@ -141,8 +170,9 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "csgc: error: " << error << "\n";
     return kUserError;
   }
-  Evaluator ev(ir::interpreter_field(*c->module, *scene, a.t, *params), ir::describe_scene(*c->module, *scene),
-               a.precision == "float" ? Precision::Float : Precision::Double);
+  std::unique_ptr<Evaluator> made = make_evaluator(*c->module, *scene, a, *params);
+  if (!made) return kUserError;
+  const Evaluator& ev = *made;
   if (!a.point.empty()) {
     print_point_result(ev, a, a.point[0], a.point[1], a.point[2]);
     return kOk;
@@ -172,6 +202,10 @@ Runner add_eval_command(CLI::App& app) {
   cmd->add_option("--param", a->params, "Set a parameter: NAME=VALUE (repeatable)")->check(param_assignment_check());
   cmd->add_option("--precision", a->precision, "Arithmetic: double or float")
       ->check(CLI::IsMember({"double", "float"}))->capture_default_str();
+  cmd->add_option("--backend", a->backend,
+                  "interp (the reference interpreter) or kernel (the scene built with csgc build's cache into a "
+                  ".so and loaded)")
+      ->check(CLI::IsMember({"interp", "kernel"}))->capture_default_str();
   add_sandbox_option(*cmd, a->sandbox);
   return [a] { return run_eval(*a); };
 }

@@ -34,3 +34,10 @@ add_executable(csg_kernel_build_tests kernel_build_test.cpp)
 target_link_libraries(csg_kernel_build_tests PRIVATE csg_kernel_build csg_render_kernel csg_defaults GTest::gtest_main)
 target_compile_definitions(csg_kernel_build_tests PRIVATE CSG_FIXTURE_C="${CMAKE_CURRENT_SOURCE_DIR}/fixture_sphere.c")
 gtest_discover_tests(csg_kernel_build_tests PROPERTIES LABELS kernel)
+
+# Generated kernels (backend/cpp) built, loaded and compared with the interpreter.
+add_executable(csg_kernel_generated_tests generated_field_test.cpp)
+target_link_libraries(csg_kernel_generated_tests PRIVATE csg_kernel_build csg_render_kernel csg_driver csg_ir_field
+                                                 csg_defaults GTest::gtest_main)
+target_compile_definitions(csg_kernel_generated_tests PRIVATE CSG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/paper")
+gtest_discover_tests(csg_kernel_generated_tests PROPERTIES LABELS kernel)
