@@ -64,3 +64,7 @@ set_tests_properties(embed_examples PROPERTIES LABELS embed TIMEOUT 300)
 add_test(NAME depfile COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/depfile_test.py
                               $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(depfile PROPERTIES LABELS cli)
+# csgc build and eval --backend kernel: the cache, compiler errors, kernel against interpreter.
+add_test(NAME kernel_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernel_cli_test.py
+                                 $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")
