@@ -2,6 +2,7 @@
 add_subdirectory(support)   # csg_support: InternalError
 add_subdirectory(frontend)  # csg_frontend: source, diag, lexer, parser, loader, sema
 add_subdirectory(ir)        # csg_ir: ops, builder, printer, parser, verifier, interpreter
+add_subdirectory(eval)      # csg_eval: the interval tape VM and TapeField
 add_subdirectory(passes)    # csg_passes: one pass per file + the pipeline
 add_subdirectory(sema)      # csg_sema: names and types
 add_subdirectory(lower)     # csg_lower: AST -> IR

@@ -2,6 +2,7 @@
 add_subdirectory(interval)
 add_subdirectory(frontend)
 add_subdirectory(ir)
+add_subdirectory(eval)
 add_subdirectory(passes)
 add_subdirectory(sema)
 add_subdirectory(lower)

@@ -11,6 +11,7 @@
 #include "csg/interval/simd_lanes.hpp"
 
 namespace csg::ia {
+inline namespace CSG_IA_SIMD_ABI {  // see simd_lanes.hpp
 
 struct Interval8f {
   lanes::F8 lo, hi;
@@ -246,4 +247,5 @@ inline Interval8f select(Tri8 c, Interval8f a, Interval8f b) noexcept {
   return {lanes::blend(c.t, a.lo, lanes::blend(c.f, b.lo, h.lo)), lanes::blend(c.t, a.hi, lanes::blend(c.f, b.hi, h.hi))};
 }
 
+}  // namespace CSG_IA_SIMD_ABI
 }  // namespace csg::ia

@@ -16,8 +16,17 @@
 #else
 #define CSG_IA_SIMD_AVX2 0
 #endif
+// The backend names an inline namespace, so a program whose files differ in
+// -mavx2 links two distinct sets of types and functions instead of merging
+// same-named inline functions of different layouts (an ODR violation).
+#if CSG_IA_SIMD_AVX2
+#define CSG_IA_SIMD_ABI simd_avx2
+#else
+#define CSG_IA_SIMD_ABI simd_portable
+#endif
 
 namespace csg::ia::lanes {
+inline namespace CSG_IA_SIMD_ABI {
 
 constexpr int kLanes = 8;
 constexpr float kInfF = std::numeric_limits<float>::infinity();
@@ -133,4 +142,5 @@ inline F8 next_up(F8 x) noexcept { return step(x, 1); }
 inline F8 next_down(F8 x) noexcept { return step(x, -1); }
 inline F8 nz(F8 p) noexcept { return blend(is_nan(p), set1(0.0f), p); }  // 0 * inf = 0
 
+}  // namespace CSG_IA_SIMD_ABI
 }  // namespace csg::ia::lanes

@@ -1,0 +1,123 @@
+#include "compiler/eval/tape_field.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "compiler/ir/interpreter.hpp"
+
+namespace csg::eval {
+namespace {
+
+template <class T> void check_sizes(const render::PointBatch<T>& p, std::size_t out) {
+  if (p.y.size() != p.x.size() || p.z.size() != p.x.size() || out != p.x.size())
+    throw std::invalid_argument("Field: point batch spans of different lengths");
+}
+template <class T> void check_sizes(const render::BoxBatch<T>& b, std::size_t out) {
+  if (b.y.size() != b.x.size() || b.z.size() != b.x.size() || out != b.x.size())
+    throw std::invalid_argument("Field: box batch spans of different lengths");
+}
+
+}  // namespace
+
+TapeField::TapeField(std::shared_ptr<const Scene> scene, std::shared_ptr<const Scene> base,
+                     std::vector<double> defaults)
+    : scene_(std::move(scene)), base_(std::move(base)), defaults_(std::move(defaults)), params_(defaults_) {
+  if (scene_->num_params > params_.size())
+    throw std::invalid_argument("the function reads " + std::to_string(scene_->num_params) + " params, the module has " +
+                                std::to_string(params_.size()));
+}
+
+std::unique_ptr<render::Field> TapeField::clone() const {
+  auto c = std::make_unique<TapeField>(scene_, base_, defaults_);
+  c->t_ = t_;
+  c->params_ = params_;
+  return c;
+}
+
+void TapeField::set_inputs(double t, std::span<const double> params) {
+  std::vector<double> next = defaults_;
+  std::copy_n(params.begin(), std::min(params.size(), next.size()), next.begin());
+  // A specialization holds only for the inputs it was made under.
+  if (base_ && (next != params_ || t != t_)) {
+    scene_ = base_;
+    base_ = nullptr;
+  }
+  t_ = t;
+  params_ = std::move(next);
+}
+
+std::unique_ptr<TapeField> TapeField::specialized(const render::Region& region) const {
+  using ID = ia::Interval<double>;
+  using IF = ia::Interval<float>;
+  const ID dx = ID::of(region.lo[0], region.hi[0]), dy = ID::of(region.lo[1], region.hi[1]),
+           dz = ID::of(region.lo[2], region.hi[2]);
+  const IF fx = enclose<float>(region.lo[0], region.hi[0]), fy = enclose<float>(region.lo[1], region.hi[1]),
+           fz = enclose<float>(region.lo[2], region.hi[2]);
+  // Decided only where the double and the float boxes agree, so points of
+  // both precisions take the side kept (each box holds its own point values).
+  const std::size_t n = scene_->fn.instrs.size();
+  choices_.assign(n, kBoth);
+  choices_f_.assign(n, kBoth);
+  ID rd;
+  IF rf;
+  vm_.boxes<double>(scene_->all, {{&dx, 1}, {&dy, 1}, {&dz, 1}}, {&rd, 1}, inputs(), choices_);
+  vm_.boxes<float>(scene_->all, {{&fx, 1}, {&fy, 1}, {&fz, 1}}, {&rf, 1}, inputs(), choices_f_);
+  for (std::size_t i = 0; i < n; ++i)
+    if (choices_[i] != choices_f_[i]) choices_[i] = kBoth;
+  std::shared_ptr<const Scene> s = specialize_scene(*scene_, choices_);
+  auto f = std::make_unique<TapeField>(s ? s : scene_, s ? (base_ ? base_ : scene_) : base_, defaults_);
+  f->t_ = t_;
+  f->params_ = params_;
+  return f;
+}
+
+std::unique_ptr<render::Field> TapeField::specialize(const render::Region& region) const {
+  return specialized(region);
+}
+
+void TapeField::points(render::PointBatch<double> p, std::span<double> out) {
+  check_sizes(p, out.size());
+  vm_.points(scene_->field, 0, p, out, inputs());
+}
+void TapeField::points(render::PointBatch<float> p, std::span<float> out) {
+  check_sizes(p, out.size());
+  vm_.points(scene_->field, 0, p, out, inputs());
+}
+void TapeField::boxes(render::BoxBatch<double> b, std::span<ia::Interval<double>> out) {
+  check_sizes(b, out.size());
+  vm_.boxes(scene_->field, b, out, inputs());
+}
+void TapeField::boxes(render::BoxBatch<float> b, std::span<ia::Interval<float>> out) {
+  check_sizes(b, out.size());
+  vm_.boxes8(scene_->field, b, out, inputs());
+}
+void TapeField::gradients(render::PointBatch<double> p, std::span<render::FieldGradient<double>> out) {
+  check_sizes(p, out.size());
+  vm_.gradients(scene_->field, p, out, inputs());
+}
+void TapeField::gradients(render::PointBatch<float> p, std::span<render::FieldGradient<float>> out) {
+  check_sizes(p, out.size());
+  vm_.gradients(scene_->field, p, out, inputs());
+}
+void TapeField::surface_points(render::PointBatch<double> p, std::span<double> out) {
+  check_sizes(p, out.size());
+  vm_.points(scene_->all, kAllSurface, p, out, inputs());
+}
+void TapeField::materials(render::PointBatch<double> p, std::span<double> out) {
+  check_sizes(p, out.size());
+  vm_.points(scene_->all, kAllMaterial, p, out, inputs());
+}
+
+std::unique_ptr<TapeField> tape_field(const ir::Module& module, const ir::Function& fn, double t,
+                                      std::span<const double> params) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (vm_uses_avx2() && !__builtin_cpu_supports("avx2"))
+    throw std::runtime_error("this build's tape VM uses AVX2, which this CPU lacks (configure with CSG_EVAL_AVX2=OFF)");
+#endif
+  auto f = std::make_unique<TapeField>(make_scene(fn), nullptr, ir::default_params(module));
+  f->set_inputs(t, params);
+  return f;
+}
+
+}  // namespace csg::eval

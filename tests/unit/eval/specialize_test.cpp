@@ -1,0 +1,208 @@
+// Tape specialization: over random boxes of every paper scene, the
+// specialized field equals the full one exactly at points inside (double and
+// float points, surface values, materials, gradients), and its enclosures
+// over the box and sub-boxes are inside the full field's and still hold the
+// point values. A deep union specialized over a small box costs one sphere.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "compiler/eval/tape_field.hpp"
+#include "compiler/ir/builder.hpp"
+#include "compiler/ir/interpreter.hpp"
+#include "tests/unit/eval/eval_test_util.hpp"
+#include "tests/unit/eval/paper_scenes.hpp"
+
+namespace csg::eval {
+namespace {
+
+using test::Box;
+using test::same;
+
+render::Region region_of(const Box& b) { return {{b.lo[0], b.lo[1], b.lo[2]}, {b.hi[0], b.hi[1], b.hi[2]}}; }
+
+template <class T> ia::Interval<T> box_of(render::Field& f, const Box& b) {
+  return f.box<T>(enclose<T>(b.lo[0], b.hi[0]), enclose<T>(b.lo[1], b.hi[1]), enclose<T>(b.lo[2], b.hi[2]));
+}
+template <class T> bool inside(ia::Interval<T> inner, ia::Interval<T> outer) {
+  return inner.is_empty() || (outer.lo <= inner.lo && inner.hi <= outer.hi);
+}
+template <class T> bool holds(ia::Interval<T> box, T v) { return std::isnan(v) || (box.lo <= v && v <= box.hi); }
+
+// Every way the specialized field may differ from the full one, checked over
+// `b` and sub-boxes of it; the number of failures.
+int check_region(TapeField& full, TapeField& spec, const Box& b, std::mt19937_64& rng, const std::string& where) {
+  int failures = 0;
+  const auto fail = [&](const std::string& what) {
+    ++failures;
+    ADD_FAILURE() << where << ": " << what << " over [" << b.lo[0] << ", " << b.hi[0] << "] x [" << b.lo[1] << ", "
+                  << b.hi[1] << "] x [" << b.lo[2] << ", " << b.hi[2] << "]";
+  };
+  for (int s = 0; s < 24 && failures == 0; ++s) {
+    double q[3];
+    test::point_in(b, s, rng, q);
+    const float qf[3] = {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])};
+    if (!same(spec.point(q[0], q[1], q[2]), full.point(q[0], q[1], q[2]))) fail("point");
+    if (!same(spec.surface_point(q[0], q[1], q[2]), full.surface_point(q[0], q[1], q[2]))) fail("surface");
+    if (!same(spec.material(q[0], q[1], q[2]), full.material(q[0], q[1], q[2]))) fail("material");
+    const auto gs = spec.gradient<double>(q[0], q[1], q[2]), gf = full.gradient<double>(q[0], q[1], q[2]);
+    if (!same(gs.value, gf.value) || !same(gs.dx, gf.dx) || !same(gs.dy, gf.dy) || !same(gs.dz, gf.dz))
+      fail("gradient");
+    float ps = 0, pf = 0;
+    spec.points(render::PointBatch<float>{{&qf[0], 1}, {&qf[1], 1}, {&qf[2], 1}}, {&ps, 1});
+    full.points(render::PointBatch<float>{{&qf[0], 1}, {&qf[1], 1}, {&qf[2], 1}}, {&pf, 1});
+    if (!same(ps, pf)) fail("float point");
+  }
+  for (int k = 0; k < 9 && failures == 0; ++k) {
+    const Box sb = k == 0 ? b : test::sub_box(b, rng);
+    const auto sd = box_of<double>(spec, sb), fd = box_of<double>(full, sb);
+    const auto sf = box_of<float>(spec, sb), ff = box_of<float>(full, sb);
+    if (!inside(sd, fd)) fail("double box wider than the full field's");
+    if (!inside(sf, ff)) fail("float box wider than the full field's");
+    for (int s = 0; s < 12 && failures == 0; ++s) {
+      double q[3];
+      test::point_in(sb, s, rng, q);
+      const float qf[3] = {static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2])};
+      float pf = 0;
+      full.points(render::PointBatch<float>{{&qf[0], 1}, {&qf[1], 1}, {&qf[2], 1}}, {&pf, 1});
+      if (!holds(sd, full.point(q[0], q[1], q[2]))) fail("double box misses a point value");
+      if (!holds(sf, pf)) fail("float box misses a point value");
+    }
+  }
+  return failures;
+}
+
+class SpecializePaper : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
+  const test::Compiled c = test::compile_paper(GetParam());
+  ASSERT_NE(c.fn, nullptr);
+  auto full = tape_field(*c.c->module, *c.fn, 0.25);
+  std::mt19937_64 rng(23);
+  int failures = 0;
+  for (int i = 0; i < 60 && failures == 0; ++i) {
+    const Box b = test::random_box(*c.fn, rng);
+    auto spec = full->specialized(region_of(b));
+    EXPECT_LE(spec->tape_length(), full->tape_length());
+    failures += check_region(*full, *spec, b, rng, "once");
+    // Carried down: a sub-box of the region, specialized from the specialization.
+    const Box sb = test::sub_box(b, rng);
+    auto deeper = spec->specialized(region_of(sb));
+    EXPECT_LE(deeper->tape_length(), spec->tape_length());
+    failures += check_region(*full, *deeper, sb, rng, "twice");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, SpecializePaper, ::testing::ValuesIn(test::paper_scenes()),
+                         [](const auto& p) { return p.param; });
+
+TEST(Specialize, PrunesThePaperScenes) {
+  // The unions and intersections of the paper shrink over small boxes.
+  std::size_t full_total = 0, spec_total = 0;
+  for (const std::string& s : test::paper_scenes()) {
+    const test::Compiled c = test::compile_paper(s);
+    ASSERT_NE(c.fn, nullptr);
+    auto full = tape_field(*c.c->module, *c.fn);
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < 20; ++i) {
+      Box b = test::random_box(*c.fn, rng);
+      for (int a = 0; a < 3; ++a) b.hi[a] = b.lo[a] + (b.hi[a] - b.lo[a]) * 1e-2;
+      full_total += full->tape_length();
+      spec_total += full->specialized(region_of(b))->tape_length();
+    }
+  }
+  EXPECT_LT(spec_total, full_total * 9 / 10);
+}
+
+// min over n spheres of radius 0.25 at (2i, 0, 0), as a chain of mins.
+ir::Module spheres(int n) {
+  ir::Module m;
+  ir::Function fn;
+  fn.name = "spheres";
+  ir::Builder b(fn);
+  const ir::ValueId x = b.coord(ir::Op::X), y = b.coord(ir::Op::Y), z = b.coord(ir::Op::Z);
+  ir::ValueId acc = 0;
+  for (int i = 0; i < n; ++i) {
+    const ir::ValueId dx = b.op(ir::Op::Sub, x, b.constant(2.0 * i));
+    const ir::ValueId d = b.op(ir::Op::Add, b.op(ir::Op::Add, b.op(ir::Op::Sqr, dx), b.op(ir::Op::Sqr, y)),
+                               b.op(ir::Op::Sqr, z));
+    const ir::ValueId s = b.op(ir::Op::Sub, d, b.constant(0.0625));
+    acc = i == 0 ? s : b.op(ir::Op::Min, acc, s);
+  }
+  fn.field = fn.surface = acc;
+  fn.material = b.constant(0);
+  m.scenes.push_back(fn);
+  return m;
+}
+
+TEST(Specialize, ADeepUnionCostsOneSphereOverASmallBox) {
+  const ir::Module m = spheres(100), one = spheres(1);
+  auto full = tape_field(m, m.scenes[0]);
+  const std::size_t sphere = tape_field(one, one.scenes[0])->tape_length();
+  EXPECT_GT(full->tape_length(), 50 * sphere);  // y^2 and z^2 are shared
+  std::mt19937_64 rng(3);
+  for (int k : {0, 17, 50, 99}) {
+    const Box b{{2.0 * k - 0.3, -0.2, 0.1}, {2.0 * k + 0.1, 0.2, 0.3}};
+    auto spec = full->specialized(region_of(b));
+    EXPECT_LE(spec->tape_length(), sphere + 1) << k;  // + the material constant
+    EXPECT_EQ(check_region(*full, *spec, b, rng, "sphere " + std::to_string(k)), 0);
+  }
+}
+
+TEST(Specialize, EmptyAndNaNEnclosuresDecideNothing) {
+  // max(sqrt(x), y): over x < 0 sqrt's enclosure is empty and every point is
+  // NaN; y > every bound of the empty set must not make it "y".
+  ir::Module m;
+  ir::Function fn;
+  ir::Builder b(fn);
+  const ir::ValueId x = b.coord(ir::Op::X), y = b.coord(ir::Op::Y);
+  fn.field = fn.surface = b.op(ir::Op::Max, b.op(ir::Op::Sqrt, x), y);
+  fn.material = b.op(ir::Op::Min, y, b.op(ir::Op::Log, x));
+  m.scenes.push_back(fn);
+  auto full = tape_field(m, m.scenes[0]);
+  auto spec = full->specialized({{-2, 0, 0}, {-1, 1, 1}});
+  EXPECT_EQ(spec->tape_length(), full->tape_length());
+  EXPECT_TRUE(std::isnan(spec->point(-1.5, 0.5, 0.5)));
+  EXPECT_TRUE(std::isnan(spec->material(-1.5, 0.5, 0.5)));
+  // Where both sides are defined the same max is decided.
+  auto decided = full->specialized({{0, 2, 0}, {1, 3, 1}});
+  EXPECT_LT(decided->tape_length(), full->tape_length());
+  EXPECT_EQ(decided->point(0.5, 2.5, 0.5), 2.5);
+}
+
+TEST(Specialize, NewInputsUndoTheSpecialization) {
+  // min(x - p, y) over x in [0, 0.1], y in [5, 6] with p = 0 is x - p; with
+  // p = -100 it is y again.
+  ir::Module m;
+  m.params.push_back({"p", 0, -100, 100});
+  ir::Function fn;
+  ir::Builder b(fn);
+  fn.field = fn.surface =
+      b.op(ir::Op::Min, b.op(ir::Op::Sub, b.coord(ir::Op::X), b.param(0)), b.coord(ir::Op::Y));
+  fn.material = b.constant(0);
+  m.scenes.push_back(fn);
+  auto full = tape_field(m, m.scenes[0]);
+  auto spec = full->specialized({{0, 5, 0}, {0.1, 6, 1}});
+  EXPECT_LT(spec->tape_length(), full->tape_length());
+  EXPECT_EQ(spec->point(0.05, 5.5, 0), 0.05);
+  const std::vector<double> p{-100};
+  spec->set_inputs(0, p);
+  EXPECT_EQ(spec->point(0.05, 5.5, 0), 5.5);
+  EXPECT_EQ(spec->tape_length(), full->tape_length());
+}
+
+TEST(Specialize, ClonesShareTheTape) {
+  const ir::Module m = spheres(10);
+  auto full = tape_field(m, m.scenes[0]);
+  auto spec = full->specialized({{-0.3, -0.2, -0.2}, {0.3, 0.2, 0.2}});
+  auto copy = spec->clone();
+  auto* tape_copy = dynamic_cast<TapeField*>(copy.get());
+  ASSERT_NE(tape_copy, nullptr);
+  EXPECT_EQ(&tape_copy->scene(), &spec->scene());
+  EXPECT_EQ(copy->point(0.1, 0, 0), spec->point(0.1, 0, 0));
+}
+
+}  // namespace
+}  // namespace csg::eval
