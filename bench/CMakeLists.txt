@@ -1,1 +1,2 @@
 add_subdirectory(interval)
+add_subdirectory(eval)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "compiler/ir/liveness.hpp"
 #include "compiler/support/internal_error.hpp"
@@ -31,20 +32,32 @@ Instr make_instr(const ir::Instr& in, std::uint32_t ssa) {
 }  // namespace
 
 Tape build_tape(const ir::Function& fn, std::span<const ir::ValueId> roots) {
+  TapeScratch scratch;
+  return build_tape(fn, roots, scratch);
+}
+
+Tape build_tape(const ir::Function& fn, std::span<const ir::ValueId> roots, TapeScratch& scratch) {
+  CSG_CHECK(roots.size() <= 3, "a tape has at most 3 results");
   const std::size_t n = fn.instrs.size();
   const std::vector<bool> live = ir::live_values(fn, roots);
   // Where each value is read last: its slot is free after that instruction.
-  std::vector<std::uint32_t> last_use(n, 0);
+  std::vector<std::uint32_t>& last_use = scratch.last_use;
+  last_use.assign(n, 0);
+  std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!live[i]) continue;
+    ++count;
     const ir::Instr& in = fn.instrs[i];
     for (int k = 0; k < ir::op_info(in.op).arity; ++k) last_use[in.args[k]] = static_cast<std::uint32_t>(i);
   }
   for (ir::ValueId r : roots) last_use[r] = kNever;
 
   Tape tape;
-  std::vector<std::uint32_t> slot(n, 0);
-  std::vector<std::uint32_t> free_slots;
+  tape.instrs.reserve(count);
+  std::vector<std::uint32_t>& slot = scratch.slot;
+  slot.assign(n, 0);
+  std::vector<std::uint32_t>& free_slots = scratch.free_slots;
+  free_slots.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (!live[i]) continue;
     const ir::Instr& in = fn.instrs[i];
@@ -72,16 +85,16 @@ Tape build_tape(const ir::Function& fn, std::span<const ir::ValueId> roots) {
     }
     tape.instrs.push_back(out);
   }
-  for (ir::ValueId r : roots) tape.results.push_back(slot[r]);
+  for (ir::ValueId r : roots) tape.results[tape.num_results++] = slot[r];
   return tape;
 }
 
 namespace {
-std::shared_ptr<const Scene> scene_of_compact(ir::Function fn) {
+std::shared_ptr<const Scene> scene_of_compact(ir::Function fn, TapeScratch& scratch) {
   auto s = std::make_shared<Scene>();
-  s->field = build_tape(fn, std::span<const ir::ValueId>(&fn.field, 1));
+  s->field = build_tape(fn, std::span<const ir::ValueId>(&fn.field, 1), scratch);
   const ir::ValueId roots[] = {fn.field, fn.material, fn.surface};
-  s->all = build_tape(fn, roots);
+  s->all = build_tape(fn, roots, scratch);
   s->num_params = s->all.num_params;
   s->fn = std::move(fn);
   return s;
@@ -90,16 +103,19 @@ std::shared_ptr<const Scene> scene_of_compact(ir::Function fn) {
 
 std::shared_ptr<const Scene> make_scene(ir::Function fn) {
   ir::remove_dead(fn);
-  return scene_of_compact(std::move(fn));
+  TapeScratch scratch;
+  return scene_of_compact(std::move(fn), scratch);
 }
 
-std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<const std::uint8_t> choices) {
+std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<const std::uint8_t> choices,
+                                              TapeScratch& scratch) {
   const std::size_t n = scene.fn.instrs.size();
   CSG_CHECK(choices.size() == n, "choices do not match the scene");
   if (std::none_of(choices.begin(), choices.end(), [](std::uint8_t c) { return c != kBoth; })) return nullptr;
   ir::Function fn = scene.fn;
   // alias[i]: the value that value i equals over the region.
-  std::vector<ir::ValueId> alias(n);
+  std::vector<ir::ValueId>& alias = scratch.alias;
+  alias.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     ir::Instr& in = fn.instrs[i];
     for (int k = 0; k < ir::op_info(in.op).arity; ++k) in.args[k] = alias[in.args[k]];
@@ -113,8 +129,20 @@ std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<cons
     alias[i] = in.args[c - 1];
   }
   for (ir::ValueId* r : fn.results()) *r = alias[*r];
-  ir::remove_dead(fn);
-  return scene_of_compact(std::move(fn));
+  // Dropping what no result uses, in place (ir::remove_dead would allocate a copy).
+  const std::vector<bool> live = ir::live_values(fn, std::as_const(fn).results());
+  std::vector<ir::ValueId>& id = alias;  // reused: alias is no longer needed
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!live[i]) continue;
+    ir::Instr in = fn.instrs[i];
+    for (int k = 0; k < ir::op_info(in.op).arity; ++k) in.args[k] = id[in.args[k]];
+    id[i] = static_cast<ir::ValueId>(kept);
+    fn.instrs[kept++] = in;
+  }
+  fn.instrs.resize(kept);
+  for (ir::ValueId* r : fn.results()) *r = id[*r];
+  return scene_of_compact(std::move(fn), scratch);
 }
 
 }  // namespace csg::eval

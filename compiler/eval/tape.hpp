@@ -3,6 +3,7 @@
 // with a small register file (slots reused after an operand's last use),
 // and the specialization that prunes min/max/select decided over a region
 // (docs/eval.md).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -26,12 +27,21 @@ struct Instr {
 struct Tape {
   std::vector<Instr> instrs;
   std::uint32_t num_slots = 0;
-  std::vector<std::uint32_t> results;  // the slot of each root, in the order given
-  std::size_t num_params = 0;          // 1 + the highest param index read
+  std::array<std::uint32_t, 3> results{};  // the slot of each root, in the order given
+  std::size_t num_results = 0;
+  std::size_t num_params = 0;  // 1 + the highest param index read
 };
 
-// The tape of the values `roots` use in fn (ir::live_values), slots
-// allocated in one forward sweep. Throws InternalError on a malformed fn.
+// Buffers reused across tape builds and specializations, so that a
+// specialization allocates little beyond the new tapes.
+struct TapeScratch {
+  std::vector<std::uint32_t> last_use, slot, free_slots;
+  std::vector<ir::ValueId> alias;
+};
+
+// The tape of the values `roots` (at most 3) use in fn (ir::live_values),
+// slots allocated in one forward sweep. Throws InternalError on a malformed fn.
+Tape build_tape(const ir::Function& fn, std::span<const ir::ValueId> roots, TapeScratch& scratch);
 Tape build_tape(const ir::Function& fn, std::span<const ir::ValueId> roots);
 
 // What a box evaluation proved about a choice instruction, per value id:
@@ -53,6 +63,7 @@ std::shared_ptr<const Scene> make_scene(ir::Function fn);
 // A scene equal to `scene` wherever `choices` (indexed by value id of
 // scene.fn) hold: each decided instruction is replaced by its chosen operand
 // and what no result uses any more is dropped. Null when nothing is decided.
-std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<const std::uint8_t> choices);
+std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<const std::uint8_t> choices,
+                                              TapeScratch& scratch);
 
 }  // namespace csg::eval

@@ -65,7 +65,7 @@ std::unique_ptr<TapeField> TapeField::specialized(const render::Region& region) 
   vm_.boxes<float>(scene_->all, {{&fx, 1}, {&fy, 1}, {&fz, 1}}, {&rf, 1}, inputs(), choices_f_);
   for (std::size_t i = 0; i < n; ++i)
     if (choices_[i] != choices_f_[i]) choices_[i] = kBoth;
-  std::shared_ptr<const Scene> s = specialize_scene(*scene_, choices_);
+  std::shared_ptr<const Scene> s = specialize_scene(*scene_, choices_, scratch_);
   auto f = std::make_unique<TapeField>(s ? s : scene_, s ? (base_ ? base_ : scene_) : base_, defaults_);
   f->t_ = t_;
   f->params_ = params_;

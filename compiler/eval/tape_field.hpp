@@ -47,6 +47,7 @@ class TapeField final : public render::Field {
   double t_ = 0;
   mutable Vm vm_;
   mutable std::vector<std::uint8_t> choices_, choices_f_;
+  mutable TapeScratch scratch_;
 };
 
 // A TapeField over one scene function, bound to time t and the params

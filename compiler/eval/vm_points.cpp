@@ -78,7 +78,7 @@ void run_block(const Tape& tape, T* slots, const T (&x)[kLanes], const T (&y)[kL
 
 template <class T>
 void Vm::points(const Tape& tape, std::size_t result, render::PointBatch<T> p, std::span<T> out, const Inputs& in) {
-  CSG_CHECK(result < tape.results.size(), "tape result out of range");
+  CSG_CHECK(result < tape.num_results, "tape result out of range");
   std::vector<T>& slots = [this]() -> std::vector<T>& {
     if constexpr (std::is_same_v<T, double>) return points_d_;
     else return points_f_;
