@@ -2,6 +2,8 @@
 // The tape VM behind the renderers' Field interface (runtime/render/core/
 // field.hpp): clones share the immutable Scene and own their scratch;
 // specialize(region) prunes the min/max/select decided over the region.
+// specialize() is const but uses this Field's scratch: like every other
+// call, one thread at a time per Field (threads specialize their own clone).
 #include <memory>
 #include <span>
 #include <vector>
