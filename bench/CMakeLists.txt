@@ -1,2 +1,3 @@
 add_subdirectory(interval)
 add_subdirectory(emit_cpp)  # emit_cpp_times: what csgc compile --emit cpp costs per scene
+add_subdirectory(eval)

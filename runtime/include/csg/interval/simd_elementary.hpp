@@ -6,6 +6,7 @@
 #include "csg/interval/simd_core.hpp"
 
 namespace csg::ia {
+inline namespace CSG_IA_SIMD_ABI {  // see simd_lanes.hpp
 
 inline Interval8f exp(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return exp(v); }); }
 inline Interval8f log(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return log(v); }); }
@@ -23,4 +24,5 @@ inline Interval8f atan2(Interval8f y, Interval8f x) noexcept {
   return detail8::map2(y, x, [](Intervalf a, Intervalf b) { return atan2(a, b); });
 }
 
+}  // namespace CSG_IA_SIMD_ABI
 }  // namespace csg::ia
