@@ -11,7 +11,7 @@ namespace {
 using ia::Intervald;
 
 // The double arithmetic of the representative values.
-std::optional<double> near_value(Op op, double a, double b, std::int64_t iimm) {
+std::optional<double> near_value(Op op, double a, double b, double c, std::int64_t iimm) {
   namespace s = scalar;
   switch (op) {
     case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
@@ -42,15 +42,18 @@ std::optional<double> near_value(Op op, double a, double b, std::int64_t iimm) {
     case Op::Floor: return std::floor(a);
     case Op::Fract: return s::fract(a);
     case Op::Mod: return s::mod(a, b);
+    case Op::RUnion: return s::r_union(a, b, c);
+    case Op::SmoothUnion: return s::smooth_union(a, b, c);
   }
   return std::nullopt;
 }
 
 // The interval library's enclosure (the box interpreter's semantics), from
 // Ops.def's interval column; truths and leaves have none.
-Intervald interval_value(Op op, Intervald a, Intervald b, std::int64_t iimm) {
+Intervald interval_value(Op op, Intervald a, Intervald b, Intervald c, std::int64_t iimm) {
 #define IA_NUM1(f) return ia::f(a)
 #define IA_NUM2(f) return ia::f(a, b)
+#define IA_NUM3(f) return ia::f(a, b, c)
 #define IA_POWN(f) return ia::f(a, static_cast<long>(iimm))
 #define IA_CMP(f) return Intervald::empty()
 #define IA_TRI1(f) return Intervald::empty()
@@ -151,6 +154,7 @@ std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValu
     case Op::Const: case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param:
     case Op::Pow: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
     case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Mod:
+    case Op::RUnion: case Op::SmoothUnion:  // the library's monotone enclosure
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
     case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
       return std::nullopt;
@@ -174,10 +178,11 @@ void set_const(Instr& in, const ConstValue& v) {
   }
 }
 
-std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm) {
-  const auto near = near_value(op, a.near, b.near, iimm);
+std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm,
+                                      const ConstValue& c) {
+  const auto near = near_value(op, a.near, b.near, c.near, iimm);
   if (!near || !std::isfinite(*near)) return std::nullopt;
-  Intervald r = tight_value(op, a, b, iimm, *near).value_or(interval_value(op, a.range, b.range, iimm));
+  Intervald r = tight_value(op, a, b, iimm, *near).value_or(interval_value(op, a.range, b.range, c.range, iimm));
   if (r.is_empty() || !std::isfinite(r.lo) || !std::isfinite(r.hi)) return std::nullopt;
   return ConstValue{r, std::clamp(*near, r.lo, r.hi)};
 }
@@ -186,6 +191,7 @@ std::optional<bool> fold_compare(Op op, const ConstValue& a, const ConstValue& b
   ia::Tri t = ia::Tri::Unknown;
 #define IA_NUM1(f) return std::nullopt
 #define IA_NUM2(f) return std::nullopt
+#define IA_NUM3(f) return std::nullopt
 #define IA_POWN(f) return std::nullopt
 #define IA_CMP(f) t = ia::f(a.range, b.range); break
 #define IA_TRI1(f) return std::nullopt

@@ -26,11 +26,12 @@ ConstValue const_value(const Instr& in);
 // Turns in into a Const holding v (exact when v.range is a point).
 void set_const(Instr& in, const ConstValue& v);
 
-// The value of a number op whose operands are the constants a (and b); iimm
+// The value of a number op whose operands are the constants a (and b, c); iimm
 // is the Pown exponent. nullopt for inputs and non-number ops, and where the
 // result is not a finite constant (NaN, infinite, or empty: a domain error),
 // so the op stays and the backends see the undefined operation.
-std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm);
+std::optional<ConstValue> fold_number(Op op, const ConstValue& a, const ConstValue& b, std::int64_t iimm,
+                                      const ConstValue& c = ConstValue::point(0));
 // The value of a comparison of two constants, when their enclosures decide
 // it; nullopt when they overlap (undecided) and for other ops.
 std::optional<bool> fold_compare(Op op, const ConstValue& a, const ConstValue& b);

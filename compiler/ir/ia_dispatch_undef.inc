@@ -3,6 +3,7 @@
 #undef OP
 #undef IA_NUM1
 #undef IA_NUM2
+#undef IA_NUM3
 #undef IA_POWN
 #undef IA_CMP
 #undef IA_TRI1

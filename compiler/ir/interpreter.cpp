@@ -113,6 +113,8 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
       case Op::Or: r = truth(a != 0 || b != 0); break;
       case Op::Not: r = truth(a == 0); break;
       case Op::Select: r = a != 0 ? b : c; break;
+      case Op::RUnion: r = scalar::r_union(a, b, c); break;
+      case Op::SmoothUnion: r = scalar::smooth_union(a, b, c); break;
     }
     v[i] = r;
   }
@@ -218,6 +220,26 @@ Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
       case Op::Or: r = truth(a.v != 0 || b.v != 0); break;
       case Op::Not: r = truth(a.v == 0); break;
       case Op::Select: r = a.v != 0 ? b : c; break;
+      case Op::RUnion: {
+        // s = sqrt(|R|), R = (a - c b)^2 + (1 - c^2) b^2: dR/da = 2 (a - c b),
+        // dR/db = 2 (b - c a), dR/dc = -2 a b; at s = 0 the radical's terms
+        // are taken as 0, as the expanded form's dual numbers do.
+        const T al = c.v, d = a.v - al * b.v;
+        const T raw = d * d + (T(1) - al * al) * (b.v * b.v);
+        const T sq = std::sqrt(std::abs(raw)), den = T(1) + al;
+        const T k = sq == T(0) ? T(0) : (raw < 0 ? T(-1) : T(1)) / sq;
+        const T f = scalar::r_union(a.v, b.v, al);
+        r = sum(sum(scale(a, (T(1) - k * d) / den, 0), scale(b, (T(1) - k * (b.v - al * a.v)) / den, 0), 0),
+                scale(c, (k * a.v * b.v - f) / den, 0), f);
+        break;
+      }
+      case Op::SmoothUnion: {
+        // df/da = h, df/db = 1 - h, df/dk = -h (1 - h).
+        const T h = scalar::smooth_union_h(a.v, b.v, c.v);
+        r = sum(sum(scale(a, h, 0), scale(b, T(1) - h, 0), 0), scale(c, -h * (T(1) - h), 0),
+                scalar::smooth_union(a.v, b.v, c.v));
+        break;
+      }
     }
     v[i] = r;
   }
@@ -289,6 +311,8 @@ typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<
       case Op::Or: rb = ia::tri_or(p, q); break;
       case Op::Not: rb = ia::tri_not(p); break;
       case Op::Select: r = ia::select(p, b, c); break;
+      case Op::RUnion: r = ia::r_union(a, b, c); break;
+      case Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
     }
     v[i] = r;
     bv[i] = rb;

@@ -57,4 +57,19 @@ template <class T> T atan2(T a, T b) {
 template <class T> T fract(T a) { return a - std::floor(a); }
 template <class T> T mod(T a, T b) { return a - b * std::floor(a / b); }
 
+// The monotone blends (csg/interval/blend.hpp), operation for operation as
+// the stdlib's formulas lower, so the op and the expanded form agree.
+template <class T> T r_union(T a, T b, T alpha) {
+  const T d = a - alpha * b;
+  const T rad = std::abs(d * d + (T(1) - alpha * alpha) * (b * b));
+  return (a + b - std::sqrt(rad)) / (T(1) + alpha);
+}
+template <class T> T smooth_union_h(T a, T b, T k) {
+  return min(max(T(0.5) + T(0.5) * (b - a) / k, T(0)), T(1));
+}
+template <class T> T smooth_union(T a, T b, T k) {
+  const T h = smooth_union_h(a, b, k);
+  return b * (T(1) - h) + a * h - k * h * (T(1) - h);
+}
+
 }  // namespace csg::ir::scalar

@@ -111,6 +111,12 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
       Value v = binary(Op::Max);
       return componentwise(Op::Min, v, eval_numeric(arg(2), ctx));
     }
+    case Builtin::RfunctionUnion:
+    case Builtin::SmoothMin: {
+      const ValueId a = eval_numeric(arg(0), ctx).c[0], b = eval_numeric(arg(1), ctx).c[0];
+      const ValueId p = eval_numeric(arg(2), ctx).c[0];
+      return Value::number(em().ternary(id == Builtin::RfunctionUnion ? Op::RUnion : Op::SmoothUnion, a, b, p));
+    }
     case Builtin::Select: return select_value(cond_to_bool(eval_cond(arg(0), ctx)), arg(1), arg(2), e.type, ctx);
     case Builtin::Vec2:
     case Builtin::Vec3:

@@ -24,7 +24,8 @@ Op negate_comparison(Op op) {
     case Op::Sqr: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
     case Op::Log: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Abs:
     case Op::Sign: case Op::Min: case Op::Max: case Op::Floor: case Op::Fract: case Op::Mod:
-    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select: break;
+    case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
+    case Op::RUnion: case Op::SmoothUnion: break;
   }
   internal_error("lowering: not a comparison");
 }
@@ -84,7 +85,8 @@ Lowerer::CondField Lowerer::cond_to_field(const CondNode* c, bool negated) {
         case Op::Sqr: case Op::Pown: case Op::Pow: case Op::Sqrt: case Op::Cbrt: case Op::Exp:
         case Op::Log: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Abs:
         case Op::Sign: case Op::Min: case Op::Max: case Op::Floor: case Op::Fract: case Op::Mod:
-        case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select: break;
+        case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
+    case Op::RUnion: case Op::SmoothUnion: break;
       }
       internal_error("lowering: not a comparison");
     }

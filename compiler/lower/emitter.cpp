@@ -74,6 +74,14 @@ ValueId Emitter::select(ValueId cond, ValueId a, ValueId b) {
   return builder_.op(Op::Select, cond, a, b);
 }
 
+ValueId Emitter::ternary(Op op, ValueId a, ValueId b, ValueId c) {
+  auto ca = const_value(a), cb = const_value(b), cc = const_value(c);
+  if (ca && cb && cc) {
+    if (auto r = ir::fold_number(op, *ca, *cb, 0, *cc)) return num(*r);
+  }
+  return builder_.op(op, a, b, c);
+}
+
 ValueId Emitter::pown(ValueId a, std::int64_t n) {
   if (n == 1) return a;
   if (n == 0) return num(1);  // pown(a, 0) = 1 for every a, NaN included

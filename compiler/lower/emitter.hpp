@@ -25,6 +25,8 @@ class Emitter {
   ValueId unary(ir::Op op, ValueId a);
   ValueId binary(ir::Op op, ValueId a, ValueId b);
   ValueId select(ValueId cond, ValueId a, ValueId b);
+  // A three-operand number op (the monotone blends), folded when all are constants.
+  ValueId ternary(ir::Op op, ValueId a, ValueId b, ValueId c);
   ValueId pown(ValueId a, std::int64_t n);
   // a ^ b: an integer power when b is a constant integer, else the real power.
   ValueId power(ValueId a, ValueId b);

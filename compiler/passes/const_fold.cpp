@@ -48,10 +48,11 @@ bool const_fold(ir::Function& fn) {
     } else if (all_const) {
       const ir::ConstValue a = ir::const_value(arg(0));
       const ir::ConstValue b = info.arity > 1 ? ir::const_value(arg(1)) : ir::ConstValue::point(0);
+      const ir::ConstValue third = info.arity > 2 ? ir::const_value(arg(2)) : ir::ConstValue::point(0);
       if (auto c = ir::fold_compare(in.op, a, b)) {
         make_bconst(in, *c);
         changed = true;
-      } else if (auto v = ir::fold_number(in.op, a, b, in.iimm)) {
+      } else if (auto v = ir::fold_number(in.op, a, b, in.iimm, third)) {
         ir::set_const(in, *v);
         changed = true;
       }

@@ -26,6 +26,7 @@ bool never_minus_zero(const ir::Instr& in) {
     case Op::Min: case Op::Max: case Op::Floor: case Op::Fract: case Op::Mod: case Op::Lt:
     case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: case Op::BConst:
     case Op::And: case Op::Or: case Op::Not: case Op::Select:
+    case Op::RUnion: case Op::SmoothUnion:  // -0 for a = b = -0
       return false;
   }
   return false;
@@ -166,6 +167,7 @@ bool simplify(ir::Function& fn) {
       case Op::Recip: case Op::Sqrt: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
       case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Sign: case Op::Floor: case Op::Fract:
       case Op::Mod: case Op::Le: case Op::Ge: case Op::Eq: case Op::Ne: case Op::BConst:
+      case Op::RUnion: case Op::SmoothUnion:
         hit = false;
         break;
     }

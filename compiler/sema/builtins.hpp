@@ -13,6 +13,8 @@ enum class Builtin : unsigned char {
   // (num, num) -> num, componentwise with broadcast
   Atan2, Pow, Mod,
   Min, Max, Clamp, Select,
+  // (num, num, num) -> num: the monotone blends of two field values
+  RfunctionUnion, SmoothMin,
   Vec2, Vec3, Vec4,
   Dot, Length, Normalize, Cross,
   Union, Intersection, Difference, Complement,

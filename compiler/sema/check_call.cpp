@@ -171,6 +171,13 @@ Type Checker::check_builtin_types(fe::CallExpr& e, Builtin id, const std::vector
       }
       return t;
     }
+    case Builtin::RfunctionUnion:
+    case Builtin::SmoothMin: {
+      bool ok = expect(arg(0), Type::Num, name);
+      ok = expect(arg(1), Type::Num, name) && ok;
+      ok = expect(arg(2), Type::Num, name) && ok;
+      return ok ? Type::Num : Type::Error;
+    }
     case Builtin::Select:
       if (!expect(arg(0), Type::Bool, name)) return Type::Error;
       return unify(arg(1), arg(2), "the branches of 'select'");

@@ -232,6 +232,8 @@ ConstResult ConstEvaluator::eval_call(const fe::CallExpr& e) {
       if (lo.state != Constness::Known) return lo;
       return componentwise(lo.value, arg(2), [](double a, double b) { return std::min(a, b); });
     }
+    case Builtin::RfunctionUnion:
+    case Builtin::SmoothMin: return unknown();  // lowering folds them (ir/fold), with enclosures
     case Builtin::Select:
       if (args.size() != 3 || arg(0).type != Type::Bool) return unknown();
       return args[arg(0).b ? 1 : 2];

@@ -17,6 +17,13 @@ namespace {
 constexpr int kPownExponents[10] = {0, 1, 2, 3, 4, 5, 7, 8, 13, 500};
 constexpr std::uint32_t kSegSalt = 0x5bd1e995u;
 
+// The blends' parameter: their domain's ends and inside, and outside it (the
+// naive fallback): alpha for irunion, k for ismoothunion.
+std::string blend_params(const std::string& op) {
+  if (op == "irunion") return "float[8](0.0, 1.0, 0.5, 0.25, 0.75, 0.3, -0.5, 2.0)";
+  return "float[8](0.25, 1.0, 0.001, 0.5, 3.0, 1e-6, -0.5, 0.0)";
+}
+
 const char* kVertex = R"(#version 450 core
 void main() {
   vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
@@ -44,6 +51,10 @@ std::string body(const OpSpec& op) {
     case Shape::Select:
       return "vec2 a = ia_case_interval(id, 0u), b = ia_case_interval(id, 1u);\nint c = ia_case_int(id, 4u, 3);\n"
              "o_color = vec4(a, b);\no_normal_depth = vec4(iselect(c, a, b), float(c), 0.0);\n";
+    case Shape::Blend:
+      return "vec2 a = ia_case_interval(id, 0u), b = ia_case_interval(id, 1u);\n"
+             "float pv = " + blend_params(f) + "[ia_case_int(id, 5u, 8)];\n"
+             "o_color = vec4(a, b);\no_normal_depth = vec4(" + f + "(a, b, vec2(pv)), pv, 0.0);\n";
     case Shape::RayAxis:
       return "float o = ia_case_bound(id, 0u), d = ia_case_bound(id, 1u);\nvec2 T = ia_case_interval(id, 1u);\n"
              "o_color = vec4(o, d, T);\no_normal_depth = vec4(ray_axis(o, d, T), 0.0, 0.0);\n";
@@ -167,7 +178,7 @@ const std::vector<OpSpec>& all_ops() {
       {"ihull", Shape::Hull, false},    {"iselect", Shape::Select, false}, {"ilt", Shape::Compare, false},
       {"ile", Shape::Compare, false},   {"igt", Shape::Compare, false},   {"ige", Shape::Compare, false},
       {"ieq", Shape::Compare, false},   {"ine", Shape::Compare, false},   {"ray_axis", Shape::RayAxis, true},
-      {"seg_end", Shape::SegEnd, false},
+      {"seg_end", Shape::SegEnd, false},  {"irunion", Shape::Blend, true},    {"ismoothunion", Shape::Blend, true},
   };
   return ops;
 }
@@ -245,6 +256,13 @@ OpReport run_op(render::gl::GlContext& ctx, const OpSpec& op, const RunOptions& 
           vs = real_points(alo, ahi);
           for (long double y : real_points(blo, bhi)) vs.push_back(y);
           break;
+        case Shape::Blend: {
+          const float pv = nd[2];
+          c.inputs += ", " + describe(pv);
+          for (long double x : real_points(alo, ahi))
+            for (long double y : real_points(blo, bhi)) vs.push_back(ref_ternary(op.name, x, y, pv));
+          break;
+        }
         case Shape::Select: {
           const int sel = case_int(id, 4, 3);
           c.inputs = std::to_string(sel) + ", " + c.inputs;

@@ -16,6 +16,7 @@ enum class Shape {
   Compare,  // int f(vec2, vec2), tri-state
   Hull,     // vec2 ihull(vec2, vec2)
   Select,   // vec2 iselect(int c, vec2, vec2)
+  Blend,    // vec2 f(vec2 a, vec2 b, vec2 p), p a point from the op's parameter table
   RayAxis,  // vec2 ray_axis(float o, float d, vec2 T)
   SegEnd,   // float seg_end(float t0, float t1, uint k, int depth)
 };

@@ -74,6 +74,23 @@ long double ref_binary(const std::string& op, long double x, long double y) {
   throw std::invalid_argument("no binary reference for " + op);
 }
 
+long double ref_ternary(const std::string& op, long double a, long double b, long double c) {
+  if (op == "irunion") {
+    const long double d = a - c * b;
+    const long double s = std::sqrt(std::fabs(d * d + (1 - c * c) * (b * b)));
+    // For |c| <= 1 the radicand is a^2 + b^2 - 2 c a b, and (a + b)^2 - s^2 =
+    // 2 a b (1 + c): without the cancellation that absorbs b when a is 2^200.
+    if (std::fabs(c) <= 1 && a + b > 0) return 2 * a * b / (a + b + s);
+    return (a + b - s) / (1 + c);
+  }
+  if (op == "ismoothunion") {
+    if (c == 0) return kNaN;
+    const long double h = std::fmin(std::fmax(0.5L + 0.5L * (b - a) / c, 0.0L), 1.0L);
+    return b * (1 - h) + a * h - c * h * (1 - h);
+  }
+  throw std::invalid_argument("no ternary reference for " + op);
+}
+
 std::vector<long double> critical_values(const std::string& op, float lo, float hi) {
   std::vector<long double> v;
   const bool sin = op == "isin", cos = op == "icos", tan = op == "itan";

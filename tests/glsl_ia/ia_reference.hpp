@@ -15,6 +15,7 @@ std::vector<long double> real_points(float lo, float hi);
 // Op values; NaN when undefined at the point. Unknown names throw.
 long double ref_unary(const std::string& op, long double x);
 long double ref_binary(const std::string& op, long double x, long double y);
+long double ref_ternary(const std::string& op, long double a, long double b, long double c);
 
 // Values the range over [lo, hi] reaches beyond the sampled points: the
 // extrema k pi/2 of sin and cos, and +-inf across a pole of tan.

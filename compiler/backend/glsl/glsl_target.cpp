@@ -46,6 +46,8 @@ std::string point_pattern(const ir::Instr& in) {
     case Op::Floor: return "floor($0)";
     case Op::Fract: return "fract($0)";
     case Op::Mod: return "mod($0, $1)";
+    case Op::RUnion: return "prunion($0, $1, $2)";
+    case Op::SmoothUnion: return "psmoothunion($0, $1, $2)";
     case Op::BConst: return "$b";
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Sqr:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
@@ -102,6 +104,8 @@ std::string interval_pattern(const ir::Instr& in) {
     case Op::Or: return "tor($0, $1)";
     case Op::Not: return "tnot($0)";
     case Op::Select: return "iselect($0, $1, $2)";
+    case Op::RUnion: return "irunion($0, $1, $2)";
+    case Op::SmoothUnion: return "ismoothunion($0, $1, $2)";
   }
   internal_error("glsl: bad op");
 }

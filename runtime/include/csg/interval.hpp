@@ -11,3 +11,4 @@
 #include "csg/interval/elementary.hpp"  // pown pow exp log sin cos tan atan2 cbrt
 #include "csg/interval/fp.hpp"          // next_up next_down step float_down float_up
 #include "csg/interval/misc.hpp"        // abs sign min max clamp floor fract mod, Tri, select
+#include "csg/interval/blend.hpp"       // r_union smooth_union (monotone blends)

@@ -4,7 +4,7 @@
 set(csg_ia_vectors_dir "${CSG_TEST_DATA_DIR}/ia-vectors")
 
 add_executable(test_interval
-  test_vectors.cpp test_random.cpp test_properties.cpp test_extremes.cpp)
+  test_vectors.cpp test_random.cpp test_properties.cpp test_extremes.cpp test_blend.cpp)
 target_compile_definitions(test_interval PRIVATE CSG_IA_VECTORS_DIR="${csg_ia_vectors_dir}")
 target_link_libraries(test_interval PRIVATE csg_runtime_headers csg_defaults GTest::gtest_main)
 gtest_discover_tests(test_interval PROPERTIES LABELS interval)

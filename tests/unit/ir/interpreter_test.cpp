@@ -41,6 +41,8 @@ Function single_op(Op op) {
     r = b.pown(x, -3);
   } else if (op == Op::Select) {
     r = b.op(op, p, y, z);
+  } else if (info.arity == 3) {
+    r = b.op(op, x, y, z);
   } else if (info.arity == 1) {
     r = b.op(op, x);
   } else {
@@ -96,6 +98,15 @@ double expected(Op op, double x, double y, double z, double t, const std::vector
     case Op::Or: return truth(x < y || y < z);
     case Op::Not: return truth(!(x < y));
     case Op::Select: return x < y ? y : z;
+    case Op::RUnion: {
+      const double d = x - z * y;
+      return (x + y - std::sqrt(std::fabs(d * d + (1 - z * z) * (y * y)))) / (1 + z);
+    }
+    case Op::SmoothUnion: {
+      const double q = 0.5 + 0.5 * (y - x) / z;
+      const double h = std::isnan(q) ? q : std::fmin(std::fmax(q, 0.0), 1.0);
+      return y * (1 - h) + x * h - z * h * (1 - h);
+    }
   }
   return kNaN;
 }

@@ -101,3 +101,59 @@ vec2 iselect(int c, vec2 a, vec2 b) {
   b = ia_ftz(b);
   return vec2(min(a.x, b.x), max(a.y, b.y));
 }
+
+//@ fn ia_blend_end requires base
+// One end of a monotone blend with min's limits (csg/interval/blend.hpp): -inf
+// when an operand's end is -inf, the other end when one is +inf, else r, the
+// formula's enclosure at the finite point (u, v).
+float ia_blend_end(float u, float v, vec2 r, bool upper) {
+  if (u == -INF || v == -INF) return -INF;
+  if (u == INF && v == INF) return INF;
+  if (u == INF) return v;
+  if (v == INF) return u;
+  if (ia_empty(r)) return upper ? INF : -INF;
+  return upper ? r.y : r.x;
+}
+
+//@ fn ia_runion_formula requires iadd isub imul idiv isqr isqrt iabs
+vec2 ia_runion_formula(vec2 a, vec2 b, vec2 c) {
+  vec2 one = vec2(1.0);
+  vec2 rad = iabs(iadd(isqr(isub(a, imul(c, b))), imul(isub(one, isqr(c)), isqr(b))));
+  return idiv(isub(iadd(a, b), isqrt(rad)), iadd(one, c));
+}
+
+//@ fn irunion requires ia_runion_formula ia_blend_end
+// R-function union: non-decreasing in a and b for c in [0, 1], so its range is
+// its value at the bounds; other c get the naive extension.
+vec2 irunion(vec2 a, vec2 b, vec2 c) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
+  c = ia_ftz(c);
+  if (ia_empty(a) || ia_empty(b) || ia_empty(c)) return EMPTY;
+  if (!(c.x >= 0.0 && c.y <= 1.0)) return ia_runion_formula(a, b, c);
+  vec2 lo = ia_runion_formula(vec2(a.x), vec2(b.x), c);
+  vec2 hi = ia_runion_formula(vec2(a.y), vec2(b.y), c);
+  return vec2(ia_blend_end(a.x, b.x, lo, false), ia_blend_end(a.y, b.y, hi, true));
+}
+
+//@ fn ia_smoothunion_formula requires iadd isub imul idiv imin imax
+vec2 ia_smoothunion_formula(vec2 a, vec2 b, vec2 k) {
+  vec2 one = vec2(1.0);
+  vec2 h = imin(imax(iadd(vec2(0.5), idiv(imul(vec2(0.5), isub(b, a)), k)), vec2(0.0)), one);
+  vec2 g = isub(one, h);
+  return isub(iadd(imul(b, g), imul(a, h)), imul(imul(k, h), g));
+}
+
+//@ fn ismoothunion requires ia_smoothunion_formula ia_blend_end
+// Polynomial smooth min: non-decreasing in a and b for finite k > 0 (df/da = h,
+// df/db = 1 - h), so its range is its value at the bounds; other k: naive.
+vec2 ismoothunion(vec2 a, vec2 b, vec2 k) {
+  a = ia_ftz(a);
+  b = ia_ftz(b);
+  k = ia_ftz(k);
+  if (ia_empty(a) || ia_empty(b) || ia_empty(k)) return EMPTY;
+  if (!(k.x > 0.0 && k.y < INF)) return ia_smoothunion_formula(a, b, k);
+  vec2 lo = ia_smoothunion_formula(vec2(a.x), vec2(b.x), k);
+  vec2 hi = ia_smoothunion_formula(vec2(a.y), vec2(b.y), k);
+  return vec2(ia_blend_end(a.x, b.x, lo, false), ia_blend_end(a.y, b.y, hi, true));
+}

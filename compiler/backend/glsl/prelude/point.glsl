@@ -15,3 +15,16 @@ float ppown(float x, int n) {
 
 //@ fn pcbrt
 float pcbrt(float x) { return sign(x) * pow(abs(x), 1.0 / 3.0); }
+
+//@ fn prunion
+// The monotone blends at a point, as the stdlib writes them.
+float prunion(float a, float b, float c) {
+  float d = a - c * b;
+  return (a + b - sqrt(abs(d * d + (1.0 - c * c) * (b * b)))) / (1.0 + c);
+}
+
+//@ fn psmoothunion
+float psmoothunion(float a, float b, float k) {
+  float h = min(max(0.5 + 0.5 * (b - a) / k, 0.0), 1.0);
+  return b * (1.0 - h) + a * h - k * h * (1.0 - h);
+}
