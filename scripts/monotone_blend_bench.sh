@@ -22,7 +22,7 @@ with open(sys.argv[1], 'w') as f:
         f.write(f"{x - h!r} {x + h!r} {y - h!r} {y + h!r} {z - h!r} {z + h!r}\n")
 PY
 printf '%-9s %-12s %-12s %s\n' scene mean_width max_width "reference ${size}x${size}"
-for s in op expanded min; do
+for s in op expanded sharp; do
   widths=$("$csgc" eval "$scene" --scene "$s" --boxes "$tmp/boxes.txt" |
     awk '{w = $2 - $1; sum += w; if (w > max) max = w} END {printf "%-12.4g %-12.4g", sum / NR, max}')
   stats=$("$csgc" render "$scene" --scene "$s" --backend reference --size "${size}x${size}" \
