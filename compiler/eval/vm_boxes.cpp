@@ -103,6 +103,8 @@ void Vm::boxes(const Tape& tape, render::BoxBatch<T> bb, std::span<ia::Interval<
         case ir::Op::Floor: r = ia::floor(a); break;
         case ir::Op::Fract: r = ia::fract(a); break;
         case ir::Op::Mod: r = ia::mod(a, b); break;
+        case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
+        case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
         case ir::Op::Lt: rb = ia::lt(a, b); break;
         case ir::Op::Le: rb = ia::le(a, b); break;
         case ir::Op::Gt: rb = ia::gt(a, b); break;

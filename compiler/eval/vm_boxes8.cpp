@@ -6,6 +6,7 @@
 
 #include "compiler/eval/vm.hpp"
 #include "compiler/support/internal_error.hpp"
+#include "csg/interval/simd_blend.hpp"
 #include "csg/interval_simd.hpp"
 
 namespace csg::eval {
@@ -94,6 +95,8 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
         case ir::Op::Floor: r = ia::floor(a); break;
         case ir::Op::Fract: r = ia::fract(a); break;
         case ir::Op::Mod: r = ia::mod(a, b); break;
+        case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
+        case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
         case ir::Op::Lt: rb = ia::lt(a, b); break;
         case ir::Op::Le: rb = ia::le(a, b); break;
         case ir::Op::Gt: rb = ia::gt(a, b); break;

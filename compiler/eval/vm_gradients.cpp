@@ -107,6 +107,22 @@ void Vm::gradients(const Tape& tape, render::PointBatch<T> pb, std::span<render:
         case ir::Op::Or: r = truth(a.v != 0 || b.v != 0); break;
         case ir::Op::Not: r = truth(a.v == 0); break;
         case ir::Op::Select: r = a.v != 0 ? b : c; break;
+        case ir::Op::RUnion: {  // as the interpreter's GradientEvaluator
+          const T al = c.v, d = a.v - al * b.v;
+          const T raw = d * d + (T(1) - al * al) * (b.v * b.v);
+          const T sq = std::sqrt(std::abs(raw)), den = T(1) + al;
+          const T k = sq == T(0) ? T(0) : (raw < 0 ? T(-1) : T(1)) / sq;
+          const T f = s::r_union(a.v, b.v, al);
+          r = sum(sum(scale(a, (T(1) - k * d) / den, 0), scale(b, (T(1) - k * (b.v - al * a.v)) / den, 0), 0),
+                  scale(c, (k * a.v * b.v - f) / den, 0), f);
+          break;
+        }
+        case ir::Op::SmoothUnion: {
+          const T h = s::smooth_union_h(a.v, b.v, c.v);
+          r = sum(sum(scale(a, h, 0), scale(b, T(1) - h, 0), 0), scale(c, -h * (T(1) - h), 0),
+                  s::smooth_union(a.v, b.v, c.v));
+          break;
+        }
       }
       v[st.out] = r;
     }

@@ -58,6 +58,8 @@ void run_block(const Tape& tape, T* slots, const T (&x)[kLanes], const T (&y)[kL
       case ir::Op::Floor: CSG_LANES(std::floor(a[l]));
       case ir::Op::Fract: CSG_LANES(s::fract(a[l]));
       case ir::Op::Mod: CSG_LANES(s::mod(a[l], b[l]));
+      case ir::Op::RUnion: CSG_LANES(s::r_union(a[l], b[l], c[l]));
+      case ir::Op::SmoothUnion: CSG_LANES(s::smooth_union(a[l], b[l], c[l]));
       case ir::Op::Lt: CSG_LANES(truth<T>(a[l] < b[l]));
       case ir::Op::Le: CSG_LANES(truth<T>(a[l] <= b[l]));
       case ir::Op::Gt: CSG_LANES(truth<T>(a[l] > b[l]));

@@ -146,7 +146,10 @@ void Emitter::includes(std::ostream& os) const {
   if (any_op(ops, {Op::Pown, Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt}))
     os << "#include \"csg/interval/elementary.hpp\"\n#include \"csg/interval/simd_elementary.hpp\"\n";
   os << "#include \"csg/dual.hpp\"\n#include \"csg/kernel_support.hpp\"\n#include \"csg/kernel_support8.hpp\"\n";
-  if (any_op(ops, {Op::Pown, Op::Pow, Op::Atan2, Op::Sign, Op::Min, Op::Max, Op::Fract, Op::Mod}))
+  if (any_op(ops, {Op::RUnion, Op::SmoothUnion}))
+    os << "#include \"csg/interval/blend.hpp\"\n#include \"csg/interval/simd_blend.hpp\"\n";
+  if (any_op(ops, {Op::Pown, Op::Pow, Op::Atan2, Op::Sign, Op::Min, Op::Max, Op::Fract, Op::Mod, Op::RUnion,
+                   Op::SmoothUnion}))
     os << "#include \"csg/point_ops.hpp\"\n";
 }
 

@@ -36,6 +36,8 @@ std::string point_call(const ir::Instr& in, bool f) {
     case Op::Floor: return "std::floor($0)";
     case Op::Fract: return "csg::point::fract($0)";
     case Op::Mod: return "csg::point::mod($0, $1)";
+    case Op::RUnion: return "csg::point::r_union($0, $1, $2)";
+    case Op::SmoothUnion: return "csg::point::smooth_union($0, $1, $2)";
     case Op::Const: return "$c";
     case Op::BConst: return "$b";
     case Op::Param: return "$p";
@@ -88,6 +90,8 @@ std::string interval_call(const ir::Instr& in, Flavour fl) {
     case Op::Floor: return "ia::floor($0)";
     case Op::Fract: return "ia::fract($0)";
     case Op::Mod: return "ia::mod($0, $1)";
+    case Op::RUnion: return "ia::r_union($0, $1, $2)";
+    case Op::SmoothUnion: return "ia::smooth_union($0, $1, $2)";
     case Op::Lt: return "ia::lt($0, $1)";
     case Op::Le: return "ia::le($0, $1)";
     case Op::Gt: return "ia::gt($0, $1)";
@@ -136,6 +140,8 @@ std::string dual_call(const ir::Instr& in) {
     case Op::Floor: return "dual::floor($0)";
     case Op::Fract: return "dual::fract($0)";
     case Op::Mod: return "dual::mod($0, $1)";
+    case Op::RUnion: return "dual::r_union($0, $1, $2)";
+    case Op::SmoothUnion: return "dual::smooth_union($0, $1, $2)";
     case Op::Lt: return "$0.v < $1.v";
     case Op::Le: return "$0.v <= $1.v";
     case Op::Gt: return "$0.v > $1.v";

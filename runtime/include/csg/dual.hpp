@@ -96,6 +96,24 @@ template <class T> inline Dual<T> fract(Dual<T> a) noexcept {
   r.v = point::fract(a.v);
   return r;
 }
+// The monotone blends, term for term as the interpreter's gradients: with
+// R = (a - c b)^2 + (1 - c^2) b^2 and s = sqrt(|R|), dR/da = 2 (a - c b),
+// dR/db = 2 (b - c a), dR/dc = -2 a b; at s = 0 the radical's terms are 0.
+template <class T> inline Dual<T> r_union(Dual<T> a, Dual<T> b, Dual<T> c) noexcept {
+  const T al = c.v, d = a.v - al * b.v;
+  const T raw = d * d + (T(1) - al * al) * (b.v * b.v);
+  const T sq = std::sqrt(std::abs(raw)), den = T(1) + al;
+  const T k = sq == T(0) ? T(0) : (raw < 0 ? T(-1) : T(1)) / sq;
+  const T f = point::r_union(a.v, b.v, al);
+  return sum(sum(scale(a, (T(1) - k * d) / den, T(0)), scale(b, (T(1) - k * (b.v - al * a.v)) / den, T(0)), T(0)),
+             scale(c, (k * a.v * b.v - f) / den, T(0)), f);
+}
+// df/da = h, df/db = 1 - h, df/dk = -h (1 - h).
+template <class T> inline Dual<T> smooth_union(Dual<T> a, Dual<T> b, Dual<T> c) noexcept {
+  const T h = point::smooth_union_h(a.v, b.v, c.v);
+  return sum(sum(scale(a, h, T(0)), scale(b, T(1) - h, T(0)), T(0)), scale(c, -h * (T(1) - h), T(0)),
+             point::smooth_union(a.v, b.v, c.v));
+}
 template <class T> inline Dual<T> mod(Dual<T> a, Dual<T> b) noexcept {
   return sum(a, scale(b, -std::floor(a.v / b.v), T(0)), point::mod(a.v, b.v));
 }

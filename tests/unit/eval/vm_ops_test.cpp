@@ -55,6 +55,8 @@ ir::Module single_op(ir::Op op, std::int64_t n) {
     r = b.pown(x, n);
   } else if (op == ir::Op::Select) {
     r = b.op(op, p, y, z);
+  } else if (info.arity == 3) {
+    r = b.op(op, x, y, z);  // the blends: z as alpha or k spans their monotone and naive cases
   } else if (info.arity == 1) {
     r = b.op(op, x);
   } else {
