@@ -1,10 +1,13 @@
 // Case 2: glsl and reference agree on every paper scene (scene main) at the
-// same job: 128x128 (the renders case 1 makes), the default eps 2^-16.
+// same job: 128x128 (the renders case 1 makes), the default eps 2^-16; and
+// with the orthographic camera on some paper scenes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
+#include <string>
 
 #include "tests/conformance/probe.hpp"
 #include "tests/conformance/scenes.hpp"
@@ -26,17 +29,12 @@ constexpr double kMaxMismatchFraction = 0.001;  // 16 pixels at 128x128
 constexpr int kMaxBeyondK = 8;
 constexpr double kMinSameMaterial = 0.998;
 
-class Agreement : public ::testing::TestWithParam<ExampleScene> {};
-
-TEST_P(Agreement, GlslMatchesTheReference) {
-  const ExampleScene& ex = GetParam();
+// Renders job (size kSize) on both backends (cached under key) and checks
+// the masks, depths and materials agree within the tolerances above.
+void expect_agreement(const std::string& id, const driver::SceneJob& job, const std::string& key) {
   require_available(glsl_backend());
-  Scene s = compile_example(ex.file, ex.scene);
-  ASSERT_NE(s.fn, nullptr);
-  driver::SceneJob job = job_for(s, kSize);
-  job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
-  const image::Image& g = cached_render(glsl_backend(), "example|" + ex.id(), job).img;
-  const image::Image& r = cached_render(reference_backend(), "example|" + ex.id(), job).img;
+  const image::Image& g = cached_render(glsl_backend(), key, job).img;
+  const image::Image& r = cached_render(reference_backend(), key, job).img;
   ASSERT_EQ(g.width, kSize);
   ASSERT_EQ(r.width, kSize);
   FieldProbe by_glsl(job, glsl_backend()), by_ref(job, reference_backend());
@@ -58,7 +56,7 @@ TEST_P(Agreement, GlslMatchesTheReference) {
         // ...and glsl may not miss a ray that truly enters the solid.
         if (hr && by_ref.solid_inside(ray, th - w, th + 0.05, kSolidDepth)) legit = false;
         if (!legit && illegit++ < 5)
-          ADD_FAILURE() << ex.id() << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference")
+          ADD_FAILURE() << id << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference")
                         << " hits, at t = " << th << ", outside the eps band (or glsl misses solid)";
         continue;
       }
@@ -87,14 +85,14 @@ TEST_P(Agreement, GlslMatchesTheReference) {
       const bool in_band = (glsl_early ? by_glsl : by_ref).may_hold_zero(ray, early - w, early + w);
       const bool skipped_solid = by_ref.solid_inside(ray, early + w, late - k_tol, kSolidDepth);
       if ((!in_band || skipped_solid) && depth_fail++ < 5)
-        ADD_FAILURE() << ex.id() << " pixel " << i << "," << j << ": depth glsl " << tg << " reference " << tr
+        ADD_FAILURE() << id << " pixel " << i << "," << j << ": depth glsl " << tg << " reference " << tr
                       << (in_band ? "" : ", the earlier answer is outside the eps band")
                       << (skipped_solid ? ", the later one stepped over solid" : "");
     }
   const double n = kSize * kSize;
   const double frac = mismatch / n, mat = both ? same_material / double(both) : 1.0;
   std::printf("AGREE %-48s mismatch %.4f (%d, illegit %d) both %d depth_max %.3g beyond_k %d material %.4f\n",
-              ex.id().c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
+              id.c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
   EXPECT_EQ(illegit, 0);
   EXPECT_LE(frac, kMaxMismatchFraction) << "legitimate silhouette differences stay rare";
   EXPECT_EQ(depth_fail, 0);
@@ -103,8 +101,52 @@ TEST_P(Agreement, GlslMatchesTheReference) {
   EXPECT_GE(mat, kMinSameMaterial) << "materials differ only along material boundaries";
 }
 
+class Agreement : public ::testing::TestWithParam<ExampleScene> {};
+
+TEST_P(Agreement, GlslMatchesTheReference) {
+  const ExampleScene& ex = GetParam();
+  Scene s = compile_example(ex.file, ex.scene);
+  ASSERT_NE(s.fn, nullptr);
+  driver::SceneJob job = job_for(s, kSize);
+  job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
+  expect_agreement(ex.id(), job, "example|" + ex.id());
+}
+
 std::string scene_name(const ::testing::TestParamInfo<ExampleScene>& p) { return p.param.id(); }
 INSTANTIATE_TEST_SUITE_P(Paper, Agreement, ::testing::ValuesIn(paper_main_scenes()), scene_name);
+
+// The same with the orthographic camera (docs/rendering.md): the default
+// camera's eye and view, rays parallel, the view as wide as the bounding
+// sphere, on some paper scenes.
+class OrthoAgreement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OrthoAgreement, GlslMatchesTheReference) {
+  const std::string file = GetParam();
+  Scene s = compile_example(file, "main");
+  ASSERT_NE(s.fn, nullptr);
+  driver::SceneJob job = job_for(s, kSize);
+  double r2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double half = 0.5 * (s.fn->bounds_hi[a] - s.fn->bounds_lo[a]);
+    r2 += half * half;
+  }
+  job.camera.ortho_width = 2 * std::sqrt(r2);
+  expect_agreement("ortho " + file, job, "ortho|" + file);
+}
+
+std::string file_name(const ::testing::TestParamInfo<const char*>& p) {
+  std::string s = p.param;
+  s = s.substr(s.rfind('/') + 1);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+INSTANTIATE_TEST_SUITE_P(Scenes, OrthoAgreement,
+                         ::testing::Values("examples/paper/fig2_cube_sphere_difference.csg",
+                                           "examples/paper/fig7_tangle_sphere.csg",
+                                           "examples/paper/fig3_citrus_heart_union.csg",
+                                           "examples/paper/fig7_superquadric_ellipsoid_difference.csg"),
+                         file_name);
 
 }  // namespace
 }  // namespace csg::conformance

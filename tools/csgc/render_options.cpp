@@ -31,7 +31,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--shadow-eps", a.shadow_eps, "Epsilon of shadow rays")->check(eps_check())->capture_default_str();
   cmd.add_option("--max-steps", a.max_steps, "Interval evaluations per ray before the cap answers a hit")
       ->check(CLI::Range(1, 100000000))->capture_default_str();
-  cmd.add_option("--camera", a.camera, "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG (any subset; default frames the bounds)")
+  cmd.add_option("--camera", a.camera, "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG or ortho=WIDTH (any subset; default frames the bounds)")
       ->check(camera_check());
   cmd.add_option("--t", a.t, "Time (the 4th coordinate)")->check(finite_number_check())->capture_default_str();
   cmd.add_option("--param", a.params, "Set a parameter: NAME=VALUE (repeatable)")->check(param_assignment_check());

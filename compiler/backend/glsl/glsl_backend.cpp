@@ -34,6 +34,7 @@ std::vector<UniformInfo> uniforms_for(const ir::Module& module, bool time, const
       {"u_up", UniformType::Vec3, "camera up' = right x forward (unit)"},
       {"u_forward", UniformType::Vec3, "camera forward (unit)"},
       {"u_tan_half_fov", UniformType::Float, "tan(fov / 2)"},
+      {"u_ortho_half_width", UniformType::Float, "orthographic: half the view's width (0: perspective)"},
       {"u_eps", UniformType::Float, "bisection epsilon (absolute, along the unit ray)"},
       {"u_max_steps", UniformType::Int, "interval evaluations per ray before the cap answer"},
   };

@@ -28,11 +28,17 @@ CameraFrame camera_frame(const Camera& c) {
   f.right = normalize(cross(f.forward, c.up));
   f.up = cross(f.right, f.forward);
   f.tan_half_fov = std::tan(c.fov_deg * kPi / 360.0);
+  f.ortho_half_width = c.ortho_width > 0 ? 0.5 * c.ortho_width : 0;
   return f;
 }
 
 Ray primary_ray(const CameraFrame& f, int width, int height, int i, int j) {
   double aspect = static_cast<double>(width) / height;
+  if (f.ortho_half_width > 0) {
+    double ox = (2 * (i + 0.5) / width - 1) * f.ortho_half_width;
+    double oy = (1 - 2 * (j + 0.5) / height) * f.ortho_half_width / aspect;
+    return {f.eye + ox * f.right + oy * f.up, f.forward};
+  }
   double px = (2 * (i + 0.5) / width - 1) * f.tan_half_fov * aspect;
   double py = (1 - 2 * (j + 0.5) / height) * f.tan_half_fov;
   return {f.eye, normalize(f.forward + px * f.right + py * f.up)};
@@ -85,13 +91,14 @@ std::optional<Camera> parse_camera(const std::string& text, const Camera& base, 
     }
     std::string key = text.substr(pos, eq - pos);
     std::size_t next = text.size();
-    for (const char* k : {",eye=", ",at=", ",up=", ",fov="}) {
+    for (const char* k : {",eye=", ",at=", ",up=", ",fov=", ",ortho="}) {
       std::size_t f = text.find(k, eq);
       if (f != std::string::npos && f < next) next = f;
     }
     items.emplace_back(key, text.substr(eq + 1, next - eq - 1));
     pos = next == text.size() ? next : next + 1;
   }
+  bool fov_given = false, ortho_given = false;
   for (const auto& [key, value] : items) {
     bool ok = true;
     if (key == "eye") ok = parse_vec(value, c.eye);
@@ -101,15 +108,28 @@ std::optional<Camera> parse_camera(const std::string& text, const Camera& base, 
       char* end = nullptr;
       c.fov_deg = std::strtod(value.c_str(), &end);
       ok = !value.empty() && *end == '\0' && c.fov_deg > 0 && c.fov_deg < 180;
+      c.ortho_width = 0;
+      fov_given = true;
+    } else if (key == "ortho") {
+      char* end = nullptr;
+      c.ortho_width = std::strtod(value.c_str(), &end);
+      ok = !value.empty() && *end == '\0' && std::isfinite(c.ortho_width) && c.ortho_width > 0;
+      ortho_given = true;
     } else {
-      error = "--camera: unknown key '" + key + "' (keys: eye, at, up, fov)";
+      error = "--camera: unknown key '" + key + "' (keys: eye, at, up, fov, ortho)";
       return std::nullopt;
     }
     if (!ok) {
       error = "--camera: bad value for " + key + ": '" + value + "'" +
-              (key == "fov" ? " (degrees, 0 < fov < 180)" : " (want X,Y,Z)");
+              (key == "fov"     ? " (degrees, 0 < fov < 180)"
+               : key == "ortho" ? " (the view's width in scene units, > 0)"
+                                : " (want X,Y,Z)");
       return std::nullopt;
     }
+  }
+  if (fov_given && ortho_given) {
+    error = "--camera: fov (perspective) and ortho (orthographic) exclude each other";
+    return std::nullopt;
   }
   Vec3 view = c.at - c.eye;
   if (dot(view, view) == 0) {

@@ -2,7 +2,10 @@
 // The camera convention every renderer shares (docs/rendering.md):
 // pixel column i, row j counted from the top, looks through the image-plane
 // point ((2(i+0.5)/W - 1) tan(fov/2) W/H, (1 - 2(j+0.5)/H) tan(fov/2)) at
-// distance 1 along the view direction.
+// distance 1 along the view direction. An orthographic camera (ortho_width
+// > 0) casts parallel rays along the view direction instead, from the point
+// ((2(i+0.5)/W - 1) w/2, (1 - 2(j+0.5)/H) (w/2) H/W) of the image plane
+// through the eye, w the view's width in scene units.
 #include <optional>
 #include <string>
 
@@ -23,6 +26,7 @@ struct Camera {
   Vec3 at{0, 0, 0};
   Vec3 up{0, 1, 0};
   double fov_deg = 40;
+  double ortho_width = 0;  // > 0: orthographic, the view's width in scene units (fov unused)
 };
 
 // An orthonormal frame: forward points from eye to at, right = forward x up,
@@ -30,6 +34,7 @@ struct Camera {
 struct CameraFrame {
   Vec3 eye, right, up, forward;
   double tan_half_fov = 0;
+  double ortho_half_width = 0;  // > 0: orthographic (Camera::ortho_width / 2)
 };
 CameraFrame camera_frame(const Camera& c);
 
@@ -43,9 +48,11 @@ Ray primary_ray(const CameraFrame& f, int width, int height, int i, int j);
 // fills the smaller field of view.
 Camera default_camera(const double lo[3], const double hi[3], int width, int height);
 
-// "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG"; every key optional, starting from
-// `base`. nullopt with a message in `error` on malformed text, a degenerate
-// frame (eye == at, up parallel to the view) or a fov outside (0, 180).
+// "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG" or "...,ortho=WIDTH"; every key
+// optional, starting from `base` (fov makes it perspective, ortho
+// orthographic). nullopt with a message in `error` on malformed text, a
+// degenerate frame (eye == at, up parallel to the view), a fov outside
+// (0, 180), an ortho width that is not finite and > 0, or both fov and ortho.
 std::optional<Camera> parse_camera(const std::string& text, const Camera& base, std::string& error);
 
 }  // namespace csg::render

@@ -43,6 +43,7 @@ UniformValue uniform_value(const ShaderUniform& u, const SceneDesc& scene, const
   else if (u.name == "u_up") v = vec3(fr.up);
   else if (u.name == "u_forward") v = vec3(fr.forward);
   else if (u.name == "u_tan_half_fov") v = UniformValue::f1(u.name, f(fr.tan_half_fov));
+  else if (u.name == "u_ortho_half_width") v = UniformValue::f1(u.name, f(fr.ortho_half_width));
   else if (u.name == "u_eps") v = UniformValue::f1(u.name, f(job.eps));
   else if (u.name == "u_shadow_eps") v = UniformValue::f1(u.name, f(job.shadow_eps));
   else if (u.name == "u_max_steps") v = UniformValue::i1(u.name, job.max_steps);

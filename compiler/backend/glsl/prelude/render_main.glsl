@@ -2,8 +2,8 @@
 
 //@ fn main_opaque requires camera_dir cast_ray hit_normal material_at env
 void main() {
-  vec3 d = camera_dir();
-  Hit h = cast_ray(u_eye, d, 0.0, u_eps);
+  vec3 o = camera_origin(), d = camera_dir();
+  Hit h = cast_ray(o, d, 0.0, u_eps);
   o_steps = float(h.steps);
   if (!h.hit) {
     o_color = vec4(env(d), 0.0);
@@ -11,7 +11,7 @@ void main() {
     o_material = -1.0;
     return;
   }
-  vec3 p = u_eye + h.t * d;
+  vec3 p = o + h.t * d;
   vec3 n = hit_normal(p, d);
   int m = material_at(p);
   o_color = vec4(shade_hit(p, d, n, m), 1.0);
@@ -23,7 +23,7 @@ void main() {
 // Up to 8 layers front to back; alpha = 1 - (the material's transparency, or
 // u_transparency when it has none); each next ray starts just past the hit.
 void main() {
-  vec3 d = camera_dir();
+  vec3 o = camera_origin(), d = camera_dir();
   o_normal_depth = vec4(0.0, 0.0, 0.0, INF);
   o_material = -1.0;
   o_steps = 0.0;
@@ -31,10 +31,10 @@ void main() {
   float keep = 1.0, tmin = 0.0;
   bool any = false;
   for (int layer = 0; layer < 8; layer++) {
-    Hit h = cast_ray(u_eye, d, tmin, u_eps);
+    Hit h = cast_ray(o, d, tmin, u_eps);
     if (layer == 0) o_steps = float(h.steps);
     if (!h.hit) break;
-    vec3 p = u_eye + h.t * d;
+    vec3 p = o + h.t * d;
     vec3 n = hit_normal(p, d);
     int m = material_at(p);
     if (layer == 0) {

@@ -4,7 +4,14 @@
 //@ fn camera_dir
 // Pixel (i, j from the top) looks through ((2(i+.5)/W - 1) tan W/H, (1 - 2(j+.5)/H) tan);
 // gl_FragCoord counts from the bottom, so both reduce to 2 FragCoord / size - 1.
+// Orthographic (u_ortho_half_width > 0): parallel rays along forward, from the
+// image-plane point through the eye; perspective: every ray starts at the eye.
+vec3 camera_origin() {
+  vec2 q = (2.0 * gl_FragCoord.xy / u_resolution - 1.0) * u_ortho_half_width;
+  return u_eye + q.x * u_right + (q.y * (u_resolution.y / u_resolution.x)) * u_up;
+}
 vec3 camera_dir() {
+  if (u_ortho_half_width > 0.0) return u_forward;
   vec2 q = 2.0 * gl_FragCoord.xy / u_resolution - 1.0;
   float px = q.x * u_tan_half_fov * (u_resolution.x / u_resolution.y);
   float py = q.y * u_tan_half_fov;
