@@ -5,5 +5,6 @@ add_subdirectory(ir)        # csg_ir: ops, builder, printer, parser, verifier, i
 add_subdirectory(passes)    # csg_passes: one pass per file + the pipeline
 add_subdirectory(sema)      # csg_sema: names and types
 add_subdirectory(lower)     # csg_lower: AST -> IR
+add_subdirectory(vm)        # csg_vm: .vm files -> IR
 add_subdirectory(driver)    # csg_driver: file -> optimized IR, used by tools
 add_subdirectory(backend)   # csg_backend_glsl (and later C++): IR -> source

@@ -17,9 +17,9 @@ cmake --build --preset asan-ubsan -j "$jobs"
 ctest --preset asan-ubsan -j "$jobs"
 
 secs=${CSG_FUZZ_SECONDS:-30}
-echo "== fuzz: the parser, then the whole compiler, ${secs} s each"
+echo "== fuzz: the parser, the whole compiler, then .vm files, ${secs} s each"
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "$jobs" --target fuzz_parser fuzz_compile
+cmake --build --preset fuzz -j "$jobs" --target fuzz_parser fuzz_compile fuzz_vm
 # Seeds: the kept corpus (tests/fuzz/corpus/TARGET, minimized by
 # scripts/fuzz-corpus.sh), the malformed catalogue and the examples. New
 # finds go to build/fuzz/corpus-TARGET (the first directory), never the repo.
@@ -29,6 +29,10 @@ for target in fuzz_parser fuzz_compile; do
   "./build/fuzz/tests/fuzz/$target" -max_total_time="$secs" -timeout=5 -max_len=4096 \
     -dict=tests/fuzz/csg.dict "$finds" "tests/fuzz/corpus/${target#fuzz_}" tests/malformed examples
 done
+# .vm files: seeded with their own catalogue and the models of tests/data/vm.
+mkdir -p build/fuzz/corpus-fuzz_vm
+./build/fuzz/tests/fuzz/fuzz_vm -max_total_time="$secs" -timeout=5 -max_len=4096 -dict=tests/fuzz/vm.dict \
+  build/fuzz/corpus-fuzz_vm tests/fuzz/corpus/vm tests/malformed/vm tests/data/vm
 # The fuzzing build skips glslangValidator (a process per run); the dev
 # replay validates every shader of the new finds.
 find build/fuzz/corpus-fuzz_compile -type f -print0 | xargs -0 -r ./build/dev/tests/fuzz/fuzz_compile_replay

@@ -23,6 +23,11 @@ add_test(NAME malformed_catalogue
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
                  $<TARGET_FILE:csgc> ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${csg_malformed_limit})
 set_tests_properties(malformed_catalogue PROPERTIES LABELS malformed)
+# The same for .vm files (docs/vm.md), their own catalogue.
+add_test(NAME malformed_vm_catalogue
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
+                 $<TARGET_FILE:csgc> ${CMAKE_CURRENT_SOURCE_DIR}/malformed/vm ${csg_malformed_limit} --min-rows 25)
+set_tests_properties(malformed_vm_catalogue PROPERTIES LABELS malformed)
 
 # The catalogue's largest inputs (over 100 KB each) are generated, not committed.
 set(csg_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/malformed_generated)
@@ -47,6 +52,10 @@ target_link_libraries(csg_image_probe PRIVATE csg_image csg_defaults)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.py
                           $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS cli)
+# .vm models (tests/data/vm) on every command and backend, the orthographic camera from above.
+add_test(NAME vm_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/vm_cli_test.py
+                             $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
+set_tests_properties(vm_cli PROPERTIES LABELS "cli;vm")
 # --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits.
 foreach(csg_cli_test sandbox_cli option_values docs)
   add_test(NAME ${csg_cli_test} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${csg_cli_test}_test.py

@@ -5,6 +5,7 @@
 #include "compiler/lower/lower.hpp"
 #include "compiler/passes/pipeline.hpp"
 #include "compiler/sema/sema.hpp"
+#include "compiler/vm/vm_reader.hpp"
 
 namespace csg::driver {
 namespace {
@@ -56,11 +57,25 @@ void read_ir(Compilation& c, fe::FileId file, const CompileOptions& options) {
   if (options.last_stage == Stage::Optimize) optimize(c, options);
 }
 
+// A .vm file is one scene, read straight into IR: every stage up to Lower at once.
+void read_vm_file(Compilation& c, fe::FileId file, const CompileOptions& options) {
+  c.module = vm::read_vm(c.sources, file, c.diags);
+  if (c.module && options.last_stage == Stage::Optimize) optimize(c, options);
+}
+
+// .csgir and .vm files are read whole and go straight to IR.
+using IrReader = void (*)(Compilation&, fe::FileId, const CompileOptions&);
+IrReader ir_reader_for(const std::string& path) {
+  if (ends_with(path, ".csgir")) return read_ir;
+  if (ends_with(path, ".vm")) return read_vm_file;
+  return nullptr;
+}
+
 }  // namespace
 
 std::unique_ptr<Compilation> compile_file(const std::string& path, const CompileOptions& options) {
   auto c = std::make_unique<Compilation>();
-  if (ends_with(path, ".csgir")) {
+  if (IrReader reader = ir_reader_for(path)) {
     fe::ReadError error;
     auto text = fe::read_source_file(path, read_options(options), &error);
     if (!text) {
@@ -68,7 +83,7 @@ std::unique_ptr<Compilation> compile_file(const std::string& path, const Compile
       c->diags.error(error.kind, fe::Span{f, 0, 0}, "cannot open file '" + path + "': " + error.why);
       return c;
     }
-    read_ir(*c, c->sources.add(path, std::move(*text)), options);
+    reader(*c, c->sources.add(path, std::move(*text)), options);
     return c;
   }
   c->program = fe::load_program(path, c->sources, c->diags, read_options(options));
@@ -79,8 +94,8 @@ std::unique_ptr<Compilation> compile_file(const std::string& path, const Compile
 std::unique_ptr<Compilation> compile_text(const std::string& name, std::string text,
                                           const CompileOptions& options) {
   auto c = std::make_unique<Compilation>();
-  if (ends_with(name, ".csgir")) {
-    read_ir(*c, c->sources.add(name, std::move(text)), options);
+  if (IrReader reader = ir_reader_for(name)) {
+    reader(*c, c->sources.add(name, std::move(text)), options);
     return c;
   }
   c->program = fe::load_program_text(name, std::move(text), c->sources, c->diags, read_options(options));

@@ -31,12 +31,13 @@ struct CompileOptions {
 struct Compilation {
   fe::SourceManager sources;
   fe::DiagEngine diags{sources};
-  std::optional<fe::Program> program;  // set after Parse (absent for .csgir input)
-  std::optional<ir::Module> module;    // set after Lower (or reading .csgir)
+  std::optional<fe::Program> program;  // set after Parse (absent for .csgir and .vm input)
+  std::optional<ir::Module> module;    // set after Lower (or reading .csgir or .vm)
   bool ok() const { return !diags.has_errors(); }
 };
 
-// A path ending in ".csgir" is read as IR text (parsed, verified, optimized).
+// A path ending in ".csgir" is read as IR text (parsed, verified, optimized),
+// one ending in ".vm" as a fidget/libfive model (docs/vm.md: scene `main`).
 std::unique_ptr<Compilation> compile_file(const std::string& path, const CompileOptions& options);
 std::unique_ptr<Compilation> compile_text(const std::string& name, std::string text,
                                           const CompileOptions& options);

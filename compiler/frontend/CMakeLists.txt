@@ -10,6 +10,7 @@ csg_embed_files(csg_stdlib_files NAMESPACE csg_stdlib BASE ${PROJECT_SOURCE_DIR}
 add_library(csg_frontend STATIC
   source.cpp
   diag.cpp
+  decimal.cpp
   lexer.cpp
   parser.cpp
   ast.cpp

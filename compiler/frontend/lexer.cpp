@@ -1,6 +1,7 @@
 #include "compiler/frontend/lexer.hpp"
 
-#include <cfenv>
+#include "compiler/frontend/decimal.hpp"
+
 #include <cmath>
 #include <charconv>
 #include <cstdlib>
@@ -8,25 +9,6 @@
 #include <string>
 
 namespace csg::fe {
-namespace {
-
-// The doubles just below and above the real number a decimal literal
-// denotes (equal when it is a double): strtod honours the rounding mode.
-struct DecimalBounds {
-  double lo, hi;
-};
-DecimalBounds decimal_bounds(std::string_view lit) {
-  const std::string text(lit);
-  const int saved = std::fegetround();
-  std::fesetround(FE_DOWNWARD);
-  const double lo = std::strtod(text.c_str(), nullptr);
-  std::fesetround(FE_UPWARD);
-  const double hi = std::strtod(text.c_str(), nullptr);
-  std::fesetround(saved);
-  return {lo, hi};
-}
-
-}  // namespace
 
 const char* token_kind_spelling(TokenKind kind) {
   switch (kind) {

@@ -1,6 +1,6 @@
 // Case 2: glsl and reference agree on every paper scene (scene main) at the
 // same job: 128x128 (the renders case 1 makes), the default eps 2^-16; and
-// with the orthographic camera on some paper scenes.
+// with the orthographic camera on some paper scenes and the .vm models.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(Paper, Agreement, ::testing::ValuesIn(paper_main_scenes
 
 // The same with the orthographic camera (docs/rendering.md): the default
 // camera's eye and view, rays parallel, the view as wide as the bounding
-// sphere, on some paper scenes.
+// sphere. Paper scenes and the .vm models (scene main).
 class OrthoAgreement : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(OrthoAgreement, GlslMatchesTheReference) {
@@ -145,7 +145,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, OrthoAgreement,
                          ::testing::Values("examples/paper/fig2_cube_sphere_difference.csg",
                                            "examples/paper/fig7_tangle_sphere.csg",
                                            "examples/paper/fig3_citrus_heart_union.csg",
-                                           "examples/paper/fig7_superquadric_ellipsoid_difference.csg"),
+                                           "examples/paper/fig7_superquadric_ellipsoid_difference.csg",
+                                           "tests/data/vm/tanglecube.vm", "tests/data/vm/hi.vm",
+                                           "tests/data/vm/quarter.vm"),
                          file_name);
 
 }  // namespace

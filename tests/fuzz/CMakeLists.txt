@@ -1,6 +1,7 @@
 # *_replay (always): replay files through a fuzz entry point with any
-# compiler. fuzz_parser, fuzz_compile (CSG_BUILD_FUZZ, clang): the libFuzzer
-# targets (the parser alone; the whole compiler down to GLSL).
+# compiler. fuzz_parser, fuzz_compile, fuzz_vm (CSG_BUILD_FUZZ, clang): the
+# libFuzzer targets (the parser alone; the whole compiler down to GLSL; .vm
+# files down to optimized IR).
 add_executable(fuzz_parser_replay fuzz_parser.cpp fuzz_replay_main.cpp)
 target_link_libraries(fuzz_parser_replay PRIVATE csg_frontend csg_defaults)
 add_executable(fuzz_compile_replay fuzz_compile.cpp fuzz_replay_main.cpp)
@@ -9,6 +10,8 @@ target_link_libraries(fuzz_compile_replay PRIVATE csg_driver csg_backend_glsl cs
 # without glslangValidator rather than skip the check.
 find_program(CSG_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 target_compile_definitions(fuzz_compile_replay PRIVATE CSG_FUZZ_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}")
+add_executable(fuzz_vm_replay fuzz_vm.cpp fuzz_replay_main.cpp)
+target_link_libraries(fuzz_vm_replay PRIVATE csg_driver csg_defaults)
 
 if(CSG_BUILD_TESTS)
   file(GLOB_RECURSE csg_fuzz_inputs CONFIGURE_DEPENDS
@@ -18,6 +21,12 @@ if(CSG_BUILD_TESTS)
   file(GLOB_RECURSE csg_example_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.csg)
   add_test(NAME fuzz_compile_replay COMMAND fuzz_compile_replay ${csg_fuzz_inputs} ${csg_example_inputs})
   set_tests_properties(fuzz_parser_replay fuzz_compile_replay PROPERTIES LABELS fuzz)
+  file(GLOB csg_fuzz_vm_inputs CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/vm/*
+    ${PROJECT_SOURCE_DIR}/tests/malformed/vm/*.vm
+    ${PROJECT_SOURCE_DIR}/tests/data/vm/*.vm)
+  add_test(NAME fuzz_vm_replay COMMAND fuzz_vm_replay ${csg_fuzz_vm_inputs})
+  set_tests_properties(fuzz_vm_replay PROPERTIES LABELS fuzz)
 endif()
 
 if(CSG_BUILD_FUZZ)
@@ -25,7 +34,9 @@ if(CSG_BUILD_FUZZ)
   target_link_libraries(fuzz_parser PRIVATE csg_frontend csg_defaults)
   add_executable(fuzz_compile fuzz_compile.cpp)
   target_link_libraries(fuzz_compile PRIVATE csg_driver csg_backend_glsl csg_defaults)
-  foreach(t fuzz_parser fuzz_compile)
+  add_executable(fuzz_vm fuzz_vm.cpp)
+  target_link_libraries(fuzz_vm PRIVATE csg_driver csg_defaults)
+  foreach(t fuzz_parser fuzz_compile fuzz_vm)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()

@@ -24,6 +24,13 @@ files = [
     # A 1 MB run of unary minus and parentheses: one error, quickly.
     ("parse_huge_nest.csg", "scene main = " + "-(" * 250000 + "x" + ")" * 250000 + ";\n",
      "nesting-too-deep", "250,000 nested -( ... )"),
+    # .vm (docs/vm.md): 100,000 bad lines stop at the error limit, quickly.
+    ("vm_100000_errors.vm", "".join(f"n{i} bogus\n" for i in range(100000)),
+     "unknown-opcode,too-many-errors", "100,000 unknown opcodes"),
+    # A 200,000-line chain (3.6 MB) whose last line names nothing defined.
+    ("vm_long_chain_bad_end.vm",
+     "v0 var-x\n" + "".join(f"v{i} add v{i - 1} v0\n" for i in range(1, 200000)) + "out add v199999 nope\n",
+     "unknown-name", "a 200,000-line chain, then an unknown name"),
 ]
 with open(os.path.join(out, "MANIFEST.tsv"), "w") as manifest:
     manifest.write("# file\texpected-kind[,kind2...]\tnote (written by tests/malformed/generate.py)\n")

@@ -71,6 +71,10 @@ int run_compile(const CompileArgs& a) {
     return kUserError;
   }
   if (a.emit == "glsl") return emit_glsl(*c, a);
+  if (a.emit == "ast" && !c->program) {  // .csgir and .vm files have no AST
+    std::cerr << "csgc: --emit ast needs a .csg file; " << a.file << " is read straight into IR\n";
+    return kUserError;
+  }
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;
   if (a.emit == "ast") {
