@@ -7,6 +7,7 @@
 
 #include "runtime/render/core/camera.hpp"
 #include "runtime/render/core/field.hpp"
+#include "runtime/render/core/ray_clip.hpp"
 
 namespace csg::render {
 
@@ -25,13 +26,6 @@ struct CastOptions {
   int max_steps = 20000;
   double t_min = 0;  // the ray starts here (transparency layers, offsets)
 };
-
-// The ray's parameter range inside the box [lo, hi] (slab test), with
-// t >= t_min; nullopt when it misses the box.
-struct Span {
-  double t0, t1;
-};
-std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min);
 
 // Casts against a Field inside the box [lo, hi]; not thread-safe (the Field
 // is not): one per thread, each with its own Field.

@@ -1,0 +1,52 @@
+#pragma once
+// What a hit records and how a pixel is shaded from it (docs/rendering.md,
+// "What a hit records", "Shading"): the normal by central differences, the
+// material index, shadows, reflections and transparency layers. Every CPU
+// renderer shades through here; it asks the renderer for the rays shading
+// needs (shadow, reflected, further layers) through a SurfaceTracer.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "runtime/render/core/camera.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/core/render_job.hpp"
+#include "runtime/render/core/scene.hpp"
+
+namespace csg::render {
+
+struct SurfaceHit {
+  double t = 0;  // distance along the unit ray
+  Vec3 p, n;     // point, unit normal facing the ray
+  std::uint32_t material = 0;
+};
+
+// The per-job values shading uses, shared read-only by every thread.
+struct ShadingSetup {
+  CameraFrame frame;
+  Vec3 light;
+  double h = 0;                // central-difference step, 2^-12 max(extent of bounds)
+  std::vector<double> params;  // job.params with the scene's defaults filling the rest
+};
+ShadingSetup shading_setup(const SceneDesc& scene, const RenderJob& job);
+
+// The hit record at t along `ray`: normalize(grad surface) facing the ray
+// (-d where the gradient is zero or not finite), the material index (0 when
+// the scene's answer is not a valid index).
+SurfaceHit surface_hit(Field& field, const SceneDesc& scene, const ShadingSetup& setup, const Ray& ray, double t);
+
+// The renderer's ray caster, as shading needs it: the first hit at t >= t_min
+// with the given epsilon, its record filled by surface_hit.
+class SurfaceTracer {
+ public:
+  virtual ~SurfaceTracer() = default;
+  virtual std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) = 0;
+};
+
+// A primary pixel's linear RGB: `first` is the primary ray's hit (nullopt: a
+// miss); further transparency layers, shadow and reflected rays are traced
+// through `tracer`.
+Vec3 shade_pixel(SurfaceTracer& tracer, const SceneDesc& scene, const RenderJob& job, const ShadingSetup& setup,
+                 const Ray& ray, const std::optional<SurfaceHit>& first);
+
+}  // namespace csg::render
