@@ -2,5 +2,5 @@
 # renderer registry (render_setup.cpp, renderers.cpp), which every front end shares.
 add_library(csg_driver STATIC driver.cpp numbers.cpp render_setup.cpp renderers.cpp)
 target_link_libraries(csg_driver
-  PUBLIC csg_lower csg_passes csg_ir csg_sema csg_frontend csg_render_core csg_render_reference csg_render_glsl csg_image
+  PUBLIC csg_lower csg_passes csg_ir csg_sema csg_frontend csg_render_core csg_render_reference csg_render_cpu csg_render_glsl csg_image
   PRIVATE csg_ir_field csg_backend_glsl csg_defaults)

@@ -65,6 +65,29 @@ std::optional<Frame> reference_frame(const SceneJob& sj, const RendererOptions& 
   return f;
 }
 
+std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& options, std::ostream&) {
+  render::CpuOptions cpu;
+  cpu.threads = options.threads;
+  cpu.region_cull = options.cpu_region_cull;
+  // The interpreter's specialize is a clone (a cost, no pruning): off
+  // unless asked for.
+  cpu.specialize = options.cpu_specialize.value_or(false);
+  Frame f;
+  render::CpuStats st;
+  f.image = render_with_cpu(sj, cpu, &st);
+  f.render_ms = st.seconds * 1000;
+  f.capped_rays = st.capped_primary;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "cpu: %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
+                "%lld specializations, %lld capped rays",
+                st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
+                static_cast<long long>(st.region_evals), static_cast<long long>(st.regions_culled),
+                static_cast<long long>(st.specializations), static_cast<long long>(st.capped_rays));
+  f.summary = line;
+  return f;
+}
+
 bool glsl_available(const RendererOptions& options, std::string* why) {
   std::string reason;
   if (render::gl_available(gl_api(options.gl), &reason)) return true;
@@ -107,6 +130,15 @@ image::Image render_with_reference(const SceneJob& sj, render::RenderStats* stat
   return render::render_reference(*field, ir::describe_scene(*sj.module, *sj.scene), sj, stats, threads);
 }
 
+image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& options, render::CpuStats* stats) {
+  if (!sj.module || !sj.scene) {
+    if (stats) *stats = render::CpuStats{};
+    return {};
+  }
+  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+  return render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+}
+
 image::Image render_with_glsl(const SceneJob& sj, render::GlRenderStats* stats, const render::GlRenderOptions& options) {
   if (!sj.module || !sj.scene) throw std::invalid_argument("render job without a module or scene");
   const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
@@ -131,6 +163,8 @@ const std::vector<Renderer>& renderers() {
   static const std::vector<Renderer> all{
       {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame},
       {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
+      {"cpu", "CPU, double precision: threads, 8-ray packets, region culling", false, 0x1p-53, 0, reference_available,
+       cpu_frame},
   };
   return all;
 }

@@ -12,6 +12,7 @@
 #include "compiler/driver/render_setup.hpp"
 #include "runtime/image/image.hpp"
 #include "runtime/render/gl/glsl_renderer.hpp"
+#include "runtime/render/cpu/render_cpu.hpp"
 #include "runtime/render/reference/render_reference.hpp"
 
 namespace csg::driver {
@@ -22,6 +23,9 @@ struct RendererOptions {
   // glsl: when set, one context and the programs it linked serve every frame
   // (csgc bench); made with the same --gl as `gl`.
   render::gl::GlSession* gl_session = nullptr;
+  // cpu: the culling switches (runtime/render/cpu/render_cpu.hpp).
+  bool cpu_region_cull = true;
+  std::optional<bool> cpu_specialize{};  // unset: the driver's choice for its Field (off for the interpreter's)
 };
 
 // One frame and its costs.
@@ -56,6 +60,7 @@ std::vector<std::string> renderer_names();
 // The adapters behind the entries, for tests that want a renderer's own stats.
 // An empty image when the job has no module or scene.
 image::Image render_with_reference(const SceneJob& job, render::RenderStats* stats = nullptr, unsigned threads = 0);
+image::Image render_with_cpu(const SceneJob& job, const render::CpuOptions& options, render::CpuStats* stats = nullptr);
 // Throws std::invalid_argument on a job without module or scene (and on
 // what render_glsl rejects), InternalError when the emitted program does not build.
 image::Image render_with_glsl(const SceneJob& job, render::GlRenderStats* stats = nullptr,

@@ -2,4 +2,5 @@
 # renderers see a scene through core's Field and SceneDesc (docs/architecture.md).
 add_subdirectory(core)       # csg_render_core: camera, job, shading, Field, SceneDesc
 add_subdirectory(reference)  # csg_render_reference: scalar CPU ray caster over a Field
+add_subdirectory(cpu)        # csg_render_cpu: threaded, packeted, region-culling CPU ray caster
 add_subdirectory(gl)         # csg_render_glsl: an emitted GLSL program run headless (OSMesa or EGL)

@@ -48,9 +48,11 @@ with tempfile.TemporaryDirectory() as tmp:
         "-o": [[os.path.join(tmp, "o.jpg")]],
         "--eps-sweep": [["1e-3:1e-5"], ["2^a:2^b"], ["2^-4"], ["2^-4:2^-6:0"], ["2^-4:2^-50"]],
         "--runs": [["0"], ["abc"], ["101"]],
+        "--threads": [["0"], ["abc"], ["-1"], ["1.5"], ["1025"]],
+        "--specialize": [["maybe"]],
     }
     for flag in ["--shadows", "--no-outward-rounding", "--no-opt", "--dump-passes", "--gradient", "--material",
-                 "--gradient-shading", "--stats"]:
+                 "--gradient-shading", "--stats", "--no-region-cull"]:
         bad[flag] = [["=maybe"]]  # a flag given a value that is not a boolean
     flags = {
         "check": ["--sandbox"],
@@ -59,10 +61,10 @@ with tempfile.TemporaryDirectory() as tmp:
         "eval": ["--point", "--box", "--t", "--param", "--precision", "--sandbox", "--gradient", "--material"],
         "render": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                    "--transparency", "--backend", "--gl", "-o", "--sandbox", "--shadows", "--gradient-shading",
-                   "--stats"],
+                   "--stats", "--threads", "--specialize", "--no-region-cull"],
         "bench": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                   "--transparency", "--backend", "--gl", "--eps-sweep", "--runs", "--sandbox", "--shadows",
-                  "--gradient-shading"],
+                  "--gradient-shading", "--threads", "--specialize", "--no-region-cull"],
     }
     for command, tested in flags.items():
         for flag in tested:

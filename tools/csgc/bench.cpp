@@ -140,7 +140,8 @@ int run_bench(const BenchArgs& a) {
   // One GL context and linked program for every frame of the run: the
   // reference and each eps differ in uniforms only.
   render::gl::GlSession gl_session(render::gl::parse_gl_api(a.render.gl).value_or(render::gl::GlApi::Auto));
-  const driver::RendererOptions options{a.render.gl, 0, a.render.renderer == "glsl" ? &gl_session : nullptr};
+  driver::RendererOptions options = renderer_options(a.render);
+  if (a.render.renderer == "glsl") options.gl_session = &gl_session;
   driver::SceneJob fine = prepared->job;
   render::RenderJob* job = &prepared->job;
   std::string stem = a.render.file.substr(a.render.file.find_last_of('/') + 1);

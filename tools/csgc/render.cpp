@@ -40,7 +40,7 @@ int run_render(const RenderCommandArgs& a) {
   auto prepared = driver::prepare_render(a.render, std::cerr);
   if (!prepared) return kUserError;
   const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
-  auto frame = renderer.render(prepared->job, {a.render.gl, 0}, std::cerr);
+  auto frame = renderer.render(prepared->job, renderer_options(a.render), std::cerr);
   if (!frame) return kUserError;
   image::Image& img = frame->image;
   if (a.render.gradient_shading) shade_by_gradient(img);

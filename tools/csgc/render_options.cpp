@@ -44,7 +44,22 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
       ->check(CLI::IsMember(driver::renderer_names()))->capture_default_str();
   cmd.add_option("--gl", a.gl, "GL context for glsl: auto (an EGL GPU device, else OSMesa), osmesa or egl")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}))->capture_default_str();
+  cmd.add_option("--threads", a.threads, "Threads of the CPU renderers (reference, cpu; default: one per core)")
+      ->check(CLI::Range(1u, 1024u));
+  cmd.add_flag("--no-region-cull", a.no_region_cull, "cpu: bisect every ray over its whole span (no tile x depth culling)");
+  cmd.add_option("--specialize", a.specialize,
+                 "cpu: specialize the field per region: on, off or auto (the evaluator's choice: off for the interpreter)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
   add_sandbox_option(cmd, a.sandbox);
+}
+
+driver::RendererOptions renderer_options(const RenderArgs& a) {
+  driver::RendererOptions o;
+  o.gl = a.gl;
+  o.threads = a.threads;
+  o.cpu_region_cull = !a.no_region_cull;
+  if (a.specialize != "auto") o.cpu_specialize = a.specialize == "on";
+  return o;
 }
 
 }  // namespace csg::cli

@@ -4,12 +4,19 @@
 #include <CLI/CLI.hpp>
 
 #include "compiler/driver/render_setup.hpp"
+#include "compiler/driver/renderers.hpp"
 
 namespace csg::cli {
 
 struct RenderArgs : driver::RenderRequest {
   bool gradient_shading = false;
+  unsigned threads = 0;  // CPU renderers; 0: one per core
+  bool no_region_cull = false;
+  std::string specialize = "auto";  // cpu: on, off, or auto (the evaluator's choice)
 };
+
+// What the renderer takes from the flags (gl_session left null).
+driver::RendererOptions renderer_options(const RenderArgs& a);
 
 void add_render_options(CLI::App& cmd, RenderArgs& a);
 

@@ -1,0 +1,42 @@
+#pragma once
+// Step 2 of the bisection (docs/rendering.md) for up to 8 rays in lockstep:
+// each step gathers the segment every working lane is on into one
+// Field::boxes call of up to 8 boxes, then advances each lane on its own.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "runtime/render/core/camera.hpp"
+#include "runtime/render/core/field.hpp"
+
+namespace csg::render::cpu {
+
+inline constexpr int kLanes = 8;
+
+// One lane: the ray, the segment [a, b] to bisect, and how many interval
+// evaluations it may still spend before the cap answers.
+struct LaneRay {
+  Ray ray;
+  double a = 0, b = 0;
+  std::int64_t budget = 0;
+};
+
+struct LaneResult {
+  bool hit = false;
+  double t = 0;
+  bool capped = false;  // the budget ran out: a conservative hit at the working segment's midpoint
+  std::int64_t evals = 0;
+};
+
+class PacketCaster {
+ public:
+  PacketCaster();
+  // rays.size() <= kLanes == out.size().
+  void cast(Field& field, std::span<const LaneRay> rays, double eps, std::span<LaneResult> out);
+
+ private:
+  std::array<std::vector<double>, kLanes> stacks_;  // far ends still to visit, per lane
+};
+
+}  // namespace csg::render::cpu

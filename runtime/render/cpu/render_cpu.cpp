@@ -1,0 +1,163 @@
+#include "runtime/render/cpu/render_cpu.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "runtime/render/core/ray_clip.hpp"
+#include "runtime/render/core/surface_shading.hpp"
+#include "runtime/render/cpu/packet_caster.hpp"
+#include "runtime/render/cpu/tile_caster.hpp"
+
+namespace csg::render {
+
+namespace {
+
+using cpu::LaneRay;
+using cpu::LaneResult;
+using cpu::TileRay;
+
+struct Shared {
+  const RenderJob* job = nullptr;
+  const SceneDesc* scene = nullptr;
+  const Field* field = nullptr;
+  const CpuOptions* options = nullptr;
+  ShadingSetup setup;
+  int tiles_x = 0, tiles_y = 0;
+};
+
+// One thread's Field, casters and counters. Primary rays go tile by tile
+// through the TileCaster; the rays shading asks for (shadow, reflected,
+// further layers) are cast one at a time over their whole span.
+class Worker final : public SurfaceTracer {
+ public:
+  explicit Worker(const Shared& s)
+      : s_(s), field_(s.field->clone()), tiles_(*s.options, s.job->eps, s.job->max_steps, stats) {
+    field_->set_inputs(s.job->t, s.setup.params);
+  }
+
+  CpuStats stats;
+
+  std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
+    ++stats.rays;
+    const std::optional<Span> span = clip_to_box(ray, s_.scene->bounds_lo, s_.scene->bounds_hi, t_min);
+    if (!span) return std::nullopt;
+    const LaneRay lane{ray, span->t0, span->t1, s_.job->max_steps};
+    LaneResult r;
+    packet_.cast(*field_, {&lane, 1}, eps, {&r, 1});
+    stats.interval_evals += r.evals;
+    if (!r.hit) return std::nullopt;
+    if (r.capped) ++stats.capped_rays;
+    return surface_hit(*field_, *s_.scene, s_.setup, ray, r.t);
+  }
+
+  void tile(int tx, int ty, image::Image& img) {
+    const RenderJob& job = *s_.job;
+    const int size = s_.options->tile;
+    const int x0 = tx * size, y0 = ty * size;
+    const int w = std::min(size, job.width - x0), h = std::min(size, job.height - y0);
+    rays_.assign(static_cast<std::size_t>(w * h), TileRay{});
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        TileRay& r = rays_[static_cast<std::size_t>(y * w + x)];
+        r.ray = primary_ray(s_.setup.frame, job.width, job.height, x0 + x, y0 + y);
+        if (std::optional<Span> span = clip_to_box(r.ray, s_.scene->bounds_lo, s_.scene->bounds_hi, 0)) {
+          r.in_bounds = true;
+          r.t0 = span->t0;
+          r.t1 = span->t1;
+        }
+      }
+    tiles_.cast(*field_, rays_, w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) pixel(rays_[static_cast<std::size_t>(y * w + x)], img, img.index(x0 + x, y0 + y));
+  }
+
+ private:
+  void pixel(const TileRay& r, image::Image& img, std::size_t index) {
+    ++stats.rays;
+    ++stats.primary_rays;
+    if (r.capped) {
+      ++stats.capped_rays;
+      ++stats.capped_primary;
+    }
+    std::optional<SurfaceHit> hit;
+    if (r.hit) {
+      hit = surface_hit(*field_, *s_.scene, s_.setup, r.ray, r.t);
+      img.depth[index] = static_cast<float>(hit->t);
+      img.normal[3 * index + 0] = static_cast<float>(hit->n.x);
+      img.normal[3 * index + 1] = static_cast<float>(hit->n.y);
+      img.normal[3 * index + 2] = static_cast<float>(hit->n.z);
+      img.material[index] = hit->material;
+      img.rgba[4 * index + 3] = 1;
+    }
+    const Vec3 c = shade_pixel(*this, *s_.scene, *s_.job, s_.setup, r.ray, hit);
+    img.rgba[4 * index + 0] = static_cast<float>(c.x);
+    img.rgba[4 * index + 1] = static_cast<float>(c.y);
+    img.rgba[4 * index + 2] = static_cast<float>(c.z);
+  }
+
+  const Shared& s_;
+  std::unique_ptr<Field> field_;
+  cpu::TileCaster tiles_;
+  cpu::PacketCaster packet_;
+  std::vector<TileRay> rays_;
+};
+
+void add(CpuStats& total, const CpuStats& part) {
+  total.rays += part.rays;
+  total.primary_rays += part.primary_rays;
+  total.interval_evals += part.interval_evals;
+  total.region_evals += part.region_evals;
+  total.regions_culled += part.regions_culled;
+  total.specializations += part.specializations;
+  total.capped_rays += part.capped_rays;
+  total.capped_primary += part.capped_primary;
+}
+
+}  // namespace
+
+image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options,
+                        CpuStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stats) *stats = CpuStats{};
+  if (job.width < 1 || job.height < 1 || scene.materials.empty() || options.tile < 1) return {};
+
+  Shared s;
+  s.job = &job;
+  s.scene = &scene;
+  s.field = &field;
+  s.options = &options;
+  s.setup = shading_setup(scene, job);
+  s.tiles_x = (job.width + options.tile - 1) / options.tile;
+  s.tiles_y = (job.height + options.tile - 1) / options.tile;
+  const int tiles = s.tiles_x * s.tiles_y;
+
+  image::Image img(job.width, job.height);
+  unsigned threads = options.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.threads;
+  threads = std::min(threads, static_cast<unsigned>(tiles));
+  // Tiles are handed out in order; each pixel depends only on its own
+  // tile, so the image is the same for any thread count.
+  std::atomic<int> next{0};
+  std::vector<CpuStats> parts(threads);
+  auto work = [&](unsigned id) {
+    Worker worker(s);
+    for (int k = next++; k < tiles; k = next++) worker.tile(k % s.tiles_x, k / s.tiles_x, img);
+    parts[id] = worker.stats;
+  };
+  std::vector<std::thread> pool;
+  for (unsigned id = 1; id < threads; ++id) pool.emplace_back(work, id);
+  work(0);
+  for (std::thread& t : pool) t.join();
+
+  if (stats) {
+    for (const CpuStats& p : parts) add(*stats, p);
+    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return img;
+}
+
+}  // namespace csg::render

@@ -1,0 +1,41 @@
+#pragma once
+// The CPU ray caster (`--backend cpu`): docs/rendering.md over any Field, in
+// double precision, with tiles of pixels over a std::thread pool, rays in
+// 8-lane packets and region culling: a tile's rays over a depth segment are
+// enclosed in one box, and the quadtree x depth subdivision of (tile,
+// segment) rejects empty space for many rays at once, near to far, each ray
+// leaving at its first hit. The output does not depend on the thread count.
+#include <cstdint>
+
+#include "runtime/image/image.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/core/render_job.hpp"
+#include "runtime/render/core/scene.hpp"
+
+namespace csg::render {
+
+struct CpuOptions {
+  unsigned threads = 0;     // 0: std::thread::hardware_concurrency()
+  int tile = 16;            // tile side in pixels (the unit of work of a thread)
+  bool region_cull = true;  // off: every ray bisects its whole span in 8-lane packets
+  bool specialize = true;   // Field::specialize per region, carried down the subdivision
+};
+
+struct CpuStats {
+  double seconds = 0;
+  std::int64_t rays = 0;  // every ray cast: primary, shadow, reflected, transparency layers
+  std::int64_t primary_rays = 0;
+  std::int64_t interval_evals = 0;  // per-ray segment evaluations (what max_steps caps)
+  std::int64_t region_evals = 0;    // (tile, depth segment) box evaluations
+  std::int64_t regions_culled = 0;  // of those, proved empty
+  std::int64_t specializations = 0;
+  std::int64_t capped_rays = 0;
+  std::int64_t capped_primary = 0;
+};
+
+// An empty Image (0x0) when the scene has no materials or the size is below 1.
+// job.params may be empty or shorter (the scene's defaults fill the rest).
+image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options = {},
+                        CpuStats* stats = nullptr);
+
+}  // namespace csg::render

@@ -1,0 +1,45 @@
+#pragma once
+// The primary rays of one tile: region culling over the quadtree x depth
+// subdivision of (tile, depth segment), then per-ray bisection in 8-lane
+// packets at the leaves, near to far.
+#include <cstdint>
+#include <vector>
+
+#include "runtime/render/core/camera.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/cpu/packet_caster.hpp"
+#include "runtime/render/cpu/render_cpu.hpp"
+
+namespace csg::render::cpu {
+
+struct TileRay {
+  Ray ray;
+  bool in_bounds = false;  // the ray meets the bounds on [t0, t1]
+  double t0 = 0, t1 = 0;
+  std::int64_t evals = 0;  // interval evaluations spent (the cap counts these)
+  bool done = false;       // hit, capped, or every segment dropped
+  bool hit = false, capped = false;
+  double t = 0;
+};
+
+class TileCaster {
+ public:
+  TileCaster(const CpuOptions& options, double eps, std::int64_t max_steps, CpuStats& stats);
+  // rays: w x h, row-major; each ray's span already clipped.
+  void cast(Field& field, std::vector<TileRay>& rays, int w, int h);
+
+ private:
+  void node(Field& field, int x0, int y0, int w, int h, double ta, double tb);
+  void bisect(Field& field, std::span<TileRay* const> rays, double ta, double tb);
+
+  const CpuOptions& options_;
+  double eps_;
+  std::int64_t max_steps_;
+  CpuStats& stats_;
+  std::vector<TileRay>* rays_ = nullptr;
+  Field* field_for_cap_ = nullptr;  // the tile's own Field: a capped ray's whole span leaves any region
+  int width_ = 0;
+  PacketCaster packets_;
+};
+
+}  // namespace csg::render::cpu

@@ -1,0 +1,220 @@
+// The cpu renderer (runtime/render/cpu): the same bits for any thread count,
+// the reference's bits with region culling off, the reference's hits up to
+// epsilon with it on, and specialized Fields used only inside their region.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compiler/driver/driver.hpp"
+#include "compiler/driver/renderers.hpp"
+#include "compiler/ir/interpreter_field.hpp"
+#include "runtime/render/cpu/render_cpu.hpp"
+
+namespace csg::render {
+namespace {
+
+struct Compiled {
+  std::unique_ptr<driver::Compilation> compilation;
+  const ir::Function* fn = nullptr;
+};
+
+Compiled compile(const std::string& relative) {
+  Compiled c;
+  c.compilation = driver::compile_file(std::string(CSG_SOURCE_DIR) + "/" + relative, {});
+  EXPECT_TRUE(c.compilation->ok()) << relative;
+  if (c.compilation->ok()) c.fn = driver::select_scene(*c.compilation, "main");
+  EXPECT_NE(c.fn, nullptr) << relative;
+  return c;
+}
+
+driver::SceneJob job_of(const Compiled& c, int w, int h) { return driver::scene_job(*c.compilation->module, *c.fn, w, h); }
+
+void expect_same_bits(const image::Image& a, const image::Image& b, const std::string& what) {
+  ASSERT_EQ(a.width, b.width) << what;
+  ASSERT_EQ(a.height, b.height) << what;
+  int differ = 0;
+  for (int j = 0; j < a.height; ++j)
+    for (int i = 0; i < a.width; ++i) {
+      const std::size_t k = a.index(i, j);
+      bool same = a.material[k] == b.material[k] && std::memcmp(&a.depth[k], &b.depth[k], sizeof(float)) == 0 &&
+                  std::memcmp(&a.rgba[4 * k], &b.rgba[4 * k], 4 * sizeof(float)) == 0 &&
+                  std::memcmp(&a.normal[3 * k], &b.normal[3 * k], 3 * sizeof(float)) == 0;
+      if (!same && differ++ < 5) ADD_FAILURE() << what << ": pixel " << i << "," << j << " differs";
+    }
+  EXPECT_EQ(differ, 0) << what;
+}
+
+const char* const kScenes[] = {
+    "examples/paper/fig6c_bretzel_torus_shadows.csg", "examples/paper/fig7_tangle_sphere.csg",
+    "examples/paper/fig2_cube_sphere_difference.csg", "examples/paper/fig5_icos.csg",
+    "examples/paper/fig6a_multiple_unions_reflect.csg"};
+
+TEST(CpuRenderer, ThreadCountDoesNotChangeBits) {
+  // 50x37: tiles of 16 leave partial tiles on both edges; every effect on.
+  Compiled c = compile("examples/paper/fig6c_bretzel_torus_shadows.csg");
+  ASSERT_NE(c.fn, nullptr);
+  driver::SceneJob job = job_of(c, 50, 37);
+  job.effects.shadows = true;
+  job.effects.reflections = 1;
+  job.effects.transparency = 0.3;
+  CpuOptions one;
+  one.threads = 1;
+  const image::Image ref = driver::render_with_cpu(job, one);
+  for (unsigned threads : {2u, 3u}) {
+    CpuOptions o;
+    o.threads = threads;
+    expect_same_bits(ref, driver::render_with_cpu(job, o), std::to_string(threads) + " threads");
+  }
+}
+
+TEST(CpuRenderer, WithoutCullingIsTheReferenceBitForBit) {
+  // Region culling off, the packets bisect each ray's whole span: the same
+  // tree, the same answers, the same shading as the reference renderer.
+  for (const char* path : kScenes) {
+    Compiled c = compile(path);
+    ASSERT_NE(c.fn, nullptr);
+    for (int max_steps : {20000, 12}) {
+      driver::SceneJob job = job_of(c, 40, 40);
+      job.max_steps = max_steps;
+      job.effects.shadows = true;
+      CpuOptions o;
+      o.region_cull = false;
+      CpuStats cs;
+      RenderStats rs;
+      const image::Image cpu = driver::render_with_cpu(job, o, &cs);
+      const image::Image ref = driver::render_with_reference(job, &rs);
+      expect_same_bits(ref, cpu, std::string(path) + " max_steps " + std::to_string(max_steps));
+      EXPECT_EQ(cs.interval_evals, rs.interval_evals) << path;
+      EXPECT_EQ(cs.capped_primary, rs.capped_primary) << path;
+      EXPECT_EQ(cs.rays, rs.rays) << path;
+    }
+  }
+}
+
+TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
+  // Culling changes where the per-ray leaves fall, so an answer may move
+  // within the band where the enclosure of an eps leaf holds 0 (tangle's
+  // dependency problem: up to 40 eps at 48x48), but never past the
+  // surface: never later than a 2^-24 reference by more than eps.
+  for (const char* path : kScenes) {
+    Compiled c = compile(path);
+    ASSERT_NE(c.fn, nullptr);
+    driver::SceneJob job = job_of(c, 48, 48);
+    driver::SceneJob fine_job = job;
+    fine_job.eps = 0x1p-24;
+    CpuStats cs, plain;
+    const image::Image ref = driver::render_with_reference(job);
+    const image::Image fine = driver::render_with_reference(fine_job);
+    const image::Image cpu = driver::render_with_cpu(job, {}, &cs);
+    CpuOptions off;
+    off.region_cull = false;
+    driver::render_with_cpu(job, off, &plain);
+    int mask = 0, moved = 0, late = 0, hits = 0;
+    for (std::size_t k = 0; k < ref.material.size(); ++k) {
+      const bool hr = ref.material[k] != image::kNoMaterial, hc = cpu.material[k] != image::kNoMaterial;
+      if (hr != hc) ++mask;
+      if (!hr || !hc) continue;
+      ++hits;
+      const double tr = double(ref.depth[k]), tc = double(cpu.depth[k]), tf = double(fine.depth[k]);
+      const double rounding = 0x1p-20 * tr;
+      if (std::fabs(tc - tr) > 2 * job.eps + rounding) ++moved;
+      if (fine.material[k] != image::kNoMaterial && tc > tf + job.eps + rounding) ++late;
+    }
+    EXPECT_LE(mask, 2) << path;
+    EXPECT_EQ(late, 0) << path;
+    EXPECT_LE(moved, hits / 25) << path;  // measured: 16 of ~780 on tangle
+    EXPECT_EQ(cs.capped_primary, 0) << path;
+    // Whole regions proved empty: fewer per-ray evaluations than without.
+    EXPECT_GT(cs.regions_culled, 0) << path;
+    EXPECT_LT(cs.interval_evals, plain.interval_evals) << path;
+  }
+}
+
+// A Field that records every box evaluated on a specialized copy outside
+// the region it was specialized for.
+class RegionCheckingField final : public Field {
+ public:
+  RegionCheckingField(std::unique_ptr<Field> inner, const Region* region, int* violations, int* specializations)
+      : inner_(std::move(inner)), violations_(violations), specializations_(specializations) {
+    if (region) region_ = *region, has_region_ = true;
+  }
+  std::unique_ptr<Field> clone() const override {
+    return std::make_unique<RegionCheckingField>(inner_->clone(), has_region_ ? &region_ : nullptr, violations_,
+                                                 specializations_);
+  }
+  std::unique_ptr<Field> specialize(const Region& r) const override {
+    ++*specializations_;
+    check({r.lo[0], r.hi[0]}, {r.lo[1], r.hi[1]}, {r.lo[2], r.hi[2]});
+    return std::make_unique<RegionCheckingField>(inner_->specialize(r), &r, violations_, specializations_);
+  }
+  void set_inputs(double t, std::span<const double> params) override { inner_->set_inputs(t, params); }
+  void points(PointBatch<double> p, std::span<double> out) override {
+    for (std::size_t i = 0; i < p.size(); ++i) check({p.x[i], p.x[i]}, {p.y[i], p.y[i]}, {p.z[i], p.z[i]});
+    inner_->points(p, out);
+  }
+  void points(PointBatch<float> p, std::span<float> out) override { inner_->points(p, out); }
+  void boxes(BoxBatch<double> b, std::span<ia::Interval<double>> out) override {
+    for (std::size_t i = 0; i < b.size(); ++i)
+      check({b.x[i].lo, b.x[i].hi}, {b.y[i].lo, b.y[i].hi}, {b.z[i].lo, b.z[i].hi});
+    inner_->boxes(b, out);
+  }
+  void boxes(BoxBatch<float> b, std::span<ia::Interval<float>> out) override { inner_->boxes(b, out); }
+  void gradients(PointBatch<double> p, std::span<FieldGradient<double>> out) override { inner_->gradients(p, out); }
+  void gradients(PointBatch<float> p, std::span<FieldGradient<float>> out) override { inner_->gradients(p, out); }
+  void surface_points(PointBatch<double> p, std::span<double> out) override {
+    for (std::size_t i = 0; i < p.size(); ++i) check({p.x[i], p.x[i]}, {p.y[i], p.y[i]}, {p.z[i], p.z[i]});
+    inner_->surface_points(p, out);
+  }
+  void materials(PointBatch<double> p, std::span<double> out) override {
+    for (std::size_t i = 0; i < p.size(); ++i) check({p.x[i], p.x[i]}, {p.y[i], p.y[i]}, {p.z[i], p.z[i]});
+    inner_->materials(p, out);
+  }
+
+ private:
+  struct Range {
+    double lo, hi;
+  };
+  void check(Range x, Range y, Range z) const {
+    if (!has_region_) return;
+    const Range r[3] = {x, y, z};
+    for (int k = 0; k < 3; ++k)
+      if (!(r[k].lo >= region_.lo[k] && r[k].hi <= region_.hi[k])) {
+        ++*violations_;
+        return;
+      }
+  }
+  std::unique_ptr<Field> inner_;
+  Region region_{};
+  bool has_region_ = false;
+  int* violations_;
+  int* specializations_;
+};
+
+TEST(CpuRenderer, SpecializedFieldsAreUsedOnlyInsideTheirRegion) {
+  Compiled c = compile("examples/paper/fig7_tangle_sphere.csg");
+  ASSERT_NE(c.fn, nullptr);
+  const driver::SceneJob job = job_of(c, 40, 40);
+  const SceneDesc desc = ir::describe_scene(*c.compilation->module, *c.fn);
+  int violations = 0, specializations = 0;
+  RegionCheckingField field(ir::interpreter_field(*c.compilation->module, *c.fn), nullptr, &violations,
+                            &specializations);
+  CpuOptions on, off;
+  on.threads = off.threads = 1;
+  off.specialize = false;
+  CpuStats st;
+  const image::Image specialized = render_cpu(field, desc, job, on, &st);
+  EXPECT_EQ(violations, 0);
+  EXPECT_GT(specializations, 0);
+  EXPECT_EQ(st.specializations, specializations);
+  specializations = 0;
+  // The interpreter's specialization is a clone: the same bits either way.
+  expect_same_bits(render_cpu(field, desc, job, off), specialized, "specialize on vs off");
+  EXPECT_EQ(specializations, 0);
+}
+
+}  // namespace
+}  // namespace csg::render
