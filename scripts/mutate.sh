@@ -55,7 +55,7 @@ fault select_hull_drops_branch runtime/include/csg/interval/misc.hpp \
   "test_interval" "-L ^interval$"
 # An off-by-one in the GLSL bisection depth: segments sized for one level
 # deeper than they are, so the walk covers only the near half of each ray.
-fault bisection_depth_off_by_one compiler/backend/glsl/prelude/render_ray.glsl \
+fault bisection_depth_off_by_one runtime/render/gl/glsl/render_ray.glsl \
   'float q = float(k) * exp2(-float(depth));' \
   'float q = float(k) * exp2(-float(depth + 1));' \
   "conformance_test" "-R ^Backends/(Extremes|Analytic)\\..*/glsl"

@@ -3,4 +3,5 @@
 add_library(csg_driver STATIC driver.cpp numbers.cpp render_setup.cpp renderers.cpp)
 target_link_libraries(csg_driver
   PUBLIC csg_lower csg_passes csg_ir csg_sema csg_frontend csg_render_core csg_render_reference csg_render_glsl csg_image
-  PRIVATE csg_ir_field csg_backend_glsl csg_defaults)
+         csg_backend_glsl
+  PRIVATE csg_ir_field csg_gl_render_logic csg_defaults)

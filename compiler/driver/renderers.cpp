@@ -9,6 +9,7 @@
 #include "compiler/support/internal_error.hpp"
 #include "runtime/render/gl/gl_context.hpp"
 #include "runtime/render/gl/gl_shader.hpp"
+#include "runtime/render/gl/glsl_render_logic.hpp"
 
 namespace csg::driver {
 namespace {
@@ -42,12 +43,19 @@ render::ShaderUniformType uniform_type(glsl::UniformType t) {
   internal_error("glsl: unknown uniform type");
 }
 
-render::ShaderProgram shader_program(const SceneJob& sj) {
-  const glsl::GlslProgram emitted = glsl::emit_glsl(*sj.module, *sj.scene, glsl_options(sj));
-  render::ShaderProgram p{emitted.vertex, emitted.fragment, {}};
+render::ShaderProgram shader_program(const SceneJob& sj) { return glsl_program(*sj.module, *sj.scene, glsl_options(sj)); }
+
+}  // namespace
+
+render::ShaderProgram glsl_program(const ir::Module& module, const ir::Function& scene,
+                                   const backend::glsl::GlslOptions& options) {
+  const glsl::GlslProgram emitted = glsl::emit_glsl(module, scene, options);
+  render::ShaderProgram p{emitted.vertex, render::gl::complete_fragment(emitted.fragment), {}};
   for (const glsl::UniformInfo& u : emitted.uniforms) p.uniforms.push_back({u.name, uniform_type(u.type), u.param_index});
   return p;
 }
+
+namespace {
 
 bool reference_available(const RendererOptions&, std::string*) { return true; }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/render_setup.hpp"
 #include "runtime/image/image.hpp"
 #include "runtime/render/gl/glsl_renderer.hpp"
@@ -50,6 +51,12 @@ struct Renderer {
 };
 
 const std::vector<Renderer>& renderers();
+
+// One scene as a complete GL program: the GLSL backend's scene part, then
+// the GL renderer's logic (docs/glsl-interface.md). `csgc compile --emit
+// glsl` prints its fragment; the glsl entry renders it.
+render::ShaderProgram glsl_program(const ir::Module& module, const ir::Function& scene,
+                                   const backend::glsl::GlslOptions& options);
 const Renderer* find_renderer(const std::string& name);
 std::vector<std::string> renderer_names();
 

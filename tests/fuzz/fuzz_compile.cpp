@@ -16,6 +16,7 @@
 
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/renderers.hpp"
 #include "compiler/ir/parser.hpp"
 #include "compiler/ir/printer.hpp"
 #include "compiler/ir/verifier.hpp"
@@ -65,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& scene : c->module->scenes) {
     csg::backend::glsl::GlslOptions options;
     options.shadows = options.reflections = options.transparency = true;
-    const std::string fragment = csg::backend::glsl::emit_glsl(*c->module, scene, options).fragment;
+    const std::string fragment = csg::driver::glsl_program(*c->module, scene, options).fragment;
 #ifdef CSG_FUZZ_GLSLANG_VALIDATOR
     check_glsl(fragment);
 #endif

@@ -6,8 +6,10 @@
 #include <set>
 #include <sstream>
 
+#include "compiler/backend/glsl/pown.hpp"
 #include "compiler/backend/glsl/prelude.hpp"
 #include "runtime/render/gl/gl_draw.hpp"
+#include "runtime/render/gl/glsl_render_logic.hpp"
 #include "tests/glsl_ia/ia_cases.hpp"
 #include "tests/glsl_ia/ia_reference.hpp"
 
@@ -67,15 +69,28 @@ std::string fragment(const OpSpec& op, bool outward) {
         "uniform vec2 u_resolution;\n"
      << "const bool IA_OUTWARD = " << (outward ? "true" : "false") << ";\n";
   std::string root = op.name;
-  if (op.shape == Shape::SegEnd) {  // seg_end lives in cast_ray's section: stub what that section calls
-    root = "cast_ray";
-    fs << "uniform int u_max_steps;\nconst vec3 B_LO = vec3(-1.0), B_HI = vec3(1.0);\n"
-          "vec2 F_interval(vec2 X, vec2 Y, vec2 Z) { return X; }\n";
-  }
+  // seg_end lives in the GL renderer's render_ray.glsl: stub what that file
+  // uses, after ray_axis (and the base it requires) from the prelude.
+  if (op.shape == Shape::SegEnd) root = "ray_axis";
+  if (op.shape == Shape::Pown) root = "ipown_chain";  // the backend emits ipown_N per literal N
   std::set<std::string> emitted;
   std::vector<const backend::glsl::PreludeSection*> sections;
   backend::glsl::collect_sections({root}, emitted, sections);
   for (const auto* s : sections) fs << "// " << s->file << ": " << s->name << "\n" << s->text << "\n";
+  if (op.shape == Shape::SegEnd) {
+    fs << "uniform int u_max_steps;\nconst vec3 B_LO = vec3(-1.0), B_HI = vec3(1.0);\n"
+          "vec2 F_interval(vec2 X, vec2 Y, vec2 Z) { return X; }\n"
+       << render::gl::render_logic_file("render_ray.glsl") << "\n";
+  }
+  if (op.shape == Shape::Pown) {  // the emitted functions, one per tested exponent, behind one entry
+    std::ostringstream pick;
+    pick << "vec2 ipown(vec2 a, int n) {\n";
+    for (int n : kPownExponents) {
+      fs << backend::glsl::pown_function(n);
+      pick << "  if (n == " << n << ") return " << backend::glsl::pown_function_name(n) << "(a);\n";
+    }
+    fs << pick.str() << "  return EMPTY;\n}\n";
+  }
   fs << kCaseGlsl << "void main() {\n"
      << "uint id = uint(gl_FragCoord.y) * uint(u_resolution.x) + uint(gl_FragCoord.x);\n"
      << "o_material = 0.0;\no_steps = 0.0;\n"

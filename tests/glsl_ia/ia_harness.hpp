@@ -21,7 +21,7 @@ enum class Shape {
 };
 
 struct OpSpec {
-  const char* name;     // the prelude function (or section for seg_end: cast_ray)
+  const char* name;     // the prelude function (for seg_end: the section before the renderer file)
   Shape shape;
   bool rounds;          // has a rounding step or error bound that IA_OUTWARD = false removes
 };

@@ -5,6 +5,7 @@
 
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
+#include "compiler/driver/renderers.hpp"
 #include "compiler/frontend/ast_dump.hpp"
 #include "compiler/ir/printer.hpp"
 #include "tools/csgc/commands.hpp"
@@ -45,7 +46,7 @@ int emit_glsl(driver::Compilation& c, const CompileArgs& a) {
   o.reflections = a.reflections_given;
   o.transparency = a.transparency_given;
   o.outward_rounding = !a.no_outward_rounding;
-  const backend::glsl::GlslProgram prog = backend::glsl::emit_glsl(*c.module, *f, o);
+  const render::ShaderProgram prog = driver::glsl_program(*c.module, *f, o);
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;
   out.stream() << prog.fragment;

@@ -1,4 +1,5 @@
-# csg_backend_glsl: IR -> a GL 4.5 program (docs/glsl-backend.md). The prelude
+# csg_backend_glsl: IR -> the scene part of a GL 4.5 program (docs/glsl-backend.md;
+# the GL renderer appends its ray casting, runtime/render/gl). The prelude
 # is real GLSL, embedded at build time; list the files one by one (no globs).
 # It prints through the shared C-like printer (../c_like).
 
@@ -10,15 +11,12 @@ csg_embed_files(csg_glsl_prelude_files NAMESPACE csg_glsl_prelude BASE ${CMAKE_C
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_transcendental.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_elementary.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_misc.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_ray.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_shade.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_shadows.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_reflections.glsl
-    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/render_main.glsl)
+    ${CMAKE_CURRENT_SOURCE_DIR}/prelude/ia_ray.glsl)
 
 add_library(csg_backend_glsl STATIC
   glsl_backend.cpp
   glsl_target.cpp
+  pown.cpp
   prelude.cpp)
 target_include_directories(csg_backend_glsl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_backend_glsl

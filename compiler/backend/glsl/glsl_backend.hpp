@@ -1,8 +1,10 @@
 #pragma once
-// The GLSL backend: one scene of an IR module -> a GL 4.5 core program that
-// ray-casts it by interval bisection (docs/rendering.md), with the uniform
-// interface of docs/glsl-interface.md. Only what the scene and the chosen
-// effects need is emitted.
+// The GLSL backend: one scene of an IR module -> the scene part of a GL 4.5
+// core program that ray-casts it by interval bisection (docs/rendering.md),
+// with the uniform interface of docs/glsl-interface.md: uniforms, constants,
+// the interval prelude and the scene functions. The GL renderer appends its
+// logic (render::gl::complete_fragment); driver::glsl_program does both.
+// Only what the scene and the chosen effects need is emitted.
 #include <string>
 #include <vector>
 
@@ -30,7 +32,7 @@ struct UniformInfo {
 
 struct GlslProgram {
   std::string vertex;    // the full-screen triangle
-  std::string fragment;  // the ray caster
+  std::string fragment;  // the scene part of the ray caster (no main)
   std::vector<UniformInfo> uniforms;  // every uniform the fragment shader declares
 };
 

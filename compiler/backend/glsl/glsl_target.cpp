@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "compiler/backend/glsl/pown.hpp"
 #include "compiler/support/internal_error.hpp"
 #include "csg/interval/fp.hpp"
 
@@ -73,8 +74,9 @@ std::string interval_pattern(const ir::Instr& in) {
     case Op::Pown:
       // Powers too large for an int: the whole line (sound, never tight).
       if (in.iimm > kMaxPown || in.iimm < -kMaxPown) return "ENTIRE";
-      if (in.iimm < 0) return "irecip(ipown($0, " + std::to_string(-in.iimm) + "))";
-      return "ipown($0, $n)";
+      // ipown_N: emitted once per exponent the scene uses (pown.hpp).
+      if (in.iimm < 0) return "irecip(" + pown_function_name(-in.iimm) + "($0))";
+      return pown_function_name(in.iimm) + "($0)";
     case Op::Pow: return "ipow($0, $1)";
     case Op::Sqrt: return "isqrt($0)";
     case Op::Cbrt: return "icbrt($0)";

@@ -21,16 +21,10 @@ std::set<std::string> closure(const std::string& name) {
   return out;
 }
 
-// Render sections that several variants define (the backend picks one by name).
-bool is_variant_call(const std::string& name) {
-  return name == "vis_at" || name == "shade_hit";
-}
-
 TEST(GlslPrelude, SectionsParse) {
   const auto& all = prelude_sections();
   EXPECT_GE(all.size(), 40u);
-  for (const char* s : {"base", "ia_step", "iadd", "imul", "idiv", "ipown", "isin", "icos", "cast_ray", "vis_none",
-                        "vis_shadow", "shade_env", "shade_traced", "main_opaque", "main_layers"})
+  for (const char* s : {"base", "ia_step", "iadd", "imul", "idiv", "ipown_chain", "isin", "icos", "ray_axis"})
     EXPECT_NE(find_section(s), nullptr) << s;
 }
 
@@ -48,7 +42,7 @@ TEST(GlslPrelude, SectionsCallOnlyWhatTheyRequire) {
   for (const auto& s : prelude_sections()) {
     const auto reach = closure(s.name);
     for (const auto& call : called_names(s.text)) {
-      if (!names.count(call) || is_variant_call(call)) continue;
+      if (!names.count(call)) continue;
       EXPECT_TRUE(reach.count(call)) << s.name << " calls " << call << " without requiring it";
     }
   }

@@ -41,13 +41,15 @@ TEST(GlslSelection, EffectsOnlyWhenRequested) {
   const std::string plain = emit_text(kSphere).fragment;
   for (const char* absent : {"u_shadow_eps", "u_reflections", "u_transparency", "MAT_TRANSPARENCY", "u_shadow_eps)"})
     EXPECT_FALSE(contains(plain, absent)) << absent;
-  EXPECT_EQ(plain.find("cast_ray("), plain.find("Hit cast_ray(") + 4) << "no cast_ray call before its definition";
+  EXPECT_TRUE(contains(plain, "#define CSG_SHADOWS 0\n#define CSG_REFLECTIONS 0\n#define CSG_TRANSPARENCY 0\n"));
+  const std::string whole = complete(emit_text(kSphere));
+  EXPECT_EQ(whole.find("cast_ray("), whole.find("Hit cast_ray(") + 4) << "no cast_ray call before its definition";
 
   GlslOptions s;
   s.shadows = true;
   const std::string shadows = emit_text(kSphere, s).fragment;
   EXPECT_TRUE(contains(shadows, "uniform float u_shadow_eps;"));
-  EXPECT_TRUE(contains(shadows, "light_dir(), 0.0, u_shadow_eps)"));
+  EXPECT_TRUE(contains(shadows, "#define CSG_SHADOWS 1\n"));
   EXPECT_FALSE(contains(shadows, "u_reflections"));
 
   GlslOptions r;
@@ -101,12 +103,60 @@ TEST(GlslSelection, UniformListMatchesDeclarations) {
   }
 }
 
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+  return n;
+}
+
+// llvmpipe inlines a function at each call site: the field (in cast_ray), the
+// normal and the material are each called from one place, whatever the
+// effects, so the scene's code is compiled once per evaluation kind.
+TEST(GlslSelection, EachEvaluationHasOneCallSite) {
+  for (int bits = 0; bits < 8; ++bits) {
+    GlslOptions o;
+    o.shadows = (bits & 1) != 0;
+    o.reflections = (bits & 2) != 0;
+    o.transparency = (bits & 4) != 0;
+    const std::string f = complete(emit_text("scene main = x^4 + y*y + z*z - 1;", o));
+    EXPECT_EQ(count(f, "cast_ray("), 2u) << "the definition and one call; effects " << bits;
+    EXPECT_EQ(count(f, "F_interval("), 2u) << "effects " << bits;
+    EXPECT_EQ(count(f, "hit_normal("), 2u) << "effects " << bits;
+    EXPECT_EQ(count(f, "material_at("), 2u) << "effects " << bits;
+    EXPECT_EQ(count(f, "shade_local("), 2u) << "effects " << bits;
+    EXPECT_EQ(count(f, "surface_point("), 3u) << "the definition and hit_normal's two; effects " << bits;
+  }
+}
+
 TEST(GlslSelection, NegativePowersUseRecip) {
   const std::string pos = emit_text("scene main = x^4 + y^4 + z^4 - 1;").fragment;
-  EXPECT_TRUE(contains(pos, "ipown(v0, 4)"));
+  EXPECT_TRUE(contains(pos, "ipown_4(v0)"));
   EXPECT_FALSE(contains(pos, "irecip"));
   const std::string neg = emit_text("scene main = x^-3 + y*y + z*z - 1;").fragment;
-  EXPECT_TRUE(contains(neg, "irecip(ipown("));
+  EXPECT_TRUE(contains(neg, "irecip(ipown_3("));
+}
+
+// One straight-line ipown_N per exponent the scene uses, none for the others,
+// and no loop in them (a loop would count against llvmpipe's loop budget).
+TEST(GlslSelection, PowersAreEmittedPerExponentWithoutLoops) {
+  const std::string f = emit_text("scene main = x^4 + y^4 + z^500 - 1;").fragment;
+  EXPECT_TRUE(contains(f, "vec2 ipown_4(vec2 x)"));
+  EXPECT_TRUE(contains(f, "vec2 ipown_500(vec2 x)"));
+  EXPECT_EQ(f.find("vec2 ipown_4("), f.rfind("vec2 ipown_4(")) << "one definition per exponent";
+  EXPECT_FALSE(contains(f, "ipown_2(")) << "no exponent the scene does not use";
+  EXPECT_FALSE(contains(f, "vec2 ipown(")) << "no generic power";
+  const std::size_t from = f.find("float ia_pow_chain_4("), to = f.find("vec2 ipown_500(");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string powers = f.substr(from, to - from);
+  EXPECT_FALSE(contains(powers, "for (") || contains(powers, "while (")) << powers;
+  // x^500 = x^256 x^128 x^64 x^32 x^16 x^4: 8 squarings, 5 products.
+  std::size_t products = 0;
+  for (std::size_t i = f.find("float ia_pow_chain_500("); (i = f.find("precise float", i)) != std::string::npos &&
+                                                            i < f.find("vec2 ipown_500(");
+       ++i)
+    ++products;
+  EXPECT_EQ(products, 13u);
 }
 
 TEST(GlslSelection, EmissionIsDeterministic) {

@@ -14,6 +14,7 @@
 
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
+#include "runtime/render/gl/glsl_render_logic.hpp"
 
 namespace csg::backend::glsl::testing {
 
@@ -60,6 +61,9 @@ inline GlslProgram emit_text(const std::string& csg, const GlslOptions& o = {}, 
   if (!f) return {};
   return emit_glsl(*c->module, *f, o);
 }
+
+// The complete fragment shader: the scene part and the GL renderer's logic.
+inline std::string complete(const GlslProgram& p) { return render::gl::complete_fragment(p.fragment); }
 
 inline bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 

@@ -17,7 +17,7 @@ TEST(GlslValidate, EveryExampleSceneValidates) {
     ASSERT_TRUE(c->ok()) << e.path();
     for (const auto& scene : c->module->scenes) {
       const GlslProgram p = emit_glsl(*c->module, scene, GlslOptions{});
-      const Validation v = validate(p.fragment, "frag");
+      const Validation v = validate(complete(p), "frag");
       EXPECT_TRUE(v.ok) << e.path() << " scene " << scene.name << "\n" << v.log;
       ++scenes;
     }
@@ -37,7 +37,7 @@ TEST(GlslValidate, EveryEffectCombinationValidates) {
     o.reflections = (bits & 2) != 0;
     o.transparency = (bits & 4) != 0;
     o.outward_rounding = (bits & 8) == 0;
-    const Validation v = validate(emit_glsl(*c->module, *f, o).fragment, "frag");
+    const Validation v = validate(complete(emit_glsl(*c->module, *f, o)), "frag");
     EXPECT_TRUE(v.ok) << "effects " << bits << "\n" << v.log;
   }
 }
@@ -119,9 +119,9 @@ TEST(GlslValidate, EveryOpValidatesInEveryEffectCombination) {
     o.transparency = (bits & 4) != 0;
     o.outward_rounding = (bits & 8) == 0;
     const GlslProgram p = emit_glsl(*c->module, f, o);
-    const Validation v = validate(p.fragment, "frag");
+    const Validation v = validate(complete(p), "frag");
     EXPECT_TRUE(v.ok) << "effects " << bits << "\n" << v.log;
-    for (const char* fn : {"iadd(", "isub(", "imul(", "idiv(", "ineg(", "irecip(", "isqr(", "ipown(", "ipow(",
+    for (const char* fn : {"iadd(", "isub(", "imul(", "idiv(", "ineg(", "irecip(", "isqr(", "ipown_", "ipow(",
                            "isqrt(", "icbrt(", "iexp(", "ilog(", "isin(", "icos(", "itan(", "iatan2(", "iabs(",
                            "isign(", "imin(", "imax(", "ifloor(", "ifract(", "imod(", "ilt(", "ile(", "igt(",
                            "ige(", "ieq(", "ine(", "tand(", "tor(", "tnot(", "iselect("})

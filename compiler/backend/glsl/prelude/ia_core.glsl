@@ -163,55 +163,10 @@ vec2 isqrt(vec2 x) {
   return vec2(lo, hi);
 }
 
-//@ fn ipown requires ia_step
-// x^n for x >= 0, n >= 1 by square-and-multiply, each product stepped
-// outward (toward -inf for the lower chain): never NaN, overflow saturates.
-// Bit i of n: multiply in the current power, square it if higher bits remain.
-void ia_pow_bit(int n, int i, bool up, inout float acc, inout float base, inout bool have) {
-  if ((n >> i) == 0) return;
-  if (((n >> i) & 1) != 0) {
-    precise float p = acc * base;
-    acc = !have ? base : (up ? ia_up(p, 2) : max(ia_dn(p, 2), 0.0));
-    have = true;
-  }
-  if ((n >> (i + 1)) != 0) {
-    precise float s = base * base;
-    base = up ? ia_up(s, 2) : max(ia_dn(s, 2), 0.0);
-  }
-}
-// Unrolled by hand over n's low 10 bits: n is a literal at every call site,
-// so the compiler keeps just the products it needs and no loop is left to
-// count against a driver's loop limit (see cast_ray). n >= 1024 loops.
-float ia_pow_chain(float x, int n, bool up) {
-  if (x == 0.0 || x == 1.0 || isinf(x)) return x;
-  float acc = 1.0, base = x;
-  bool have = false;
-  ia_pow_bit(n, 0, up, acc, base, have);
-  ia_pow_bit(n, 1, up, acc, base, have);
-  ia_pow_bit(n, 2, up, acc, base, have);
-  ia_pow_bit(n, 3, up, acc, base, have);
-  ia_pow_bit(n, 4, up, acc, base, have);
-  ia_pow_bit(n, 5, up, acc, base, have);
-  ia_pow_bit(n, 6, up, acc, base, have);
-  ia_pow_bit(n, 7, up, acc, base, have);
-  ia_pow_bit(n, 8, up, acc, base, have);
-  ia_pow_bit(n, 9, up, acc, base, have);
-  if (n >= 1024)
-    for (int i = 10; i < 31; i++) ia_pow_bit(n, i, up, acc, base, have);
-  return acc;
-}
-// n >= 0; the backend writes a negative power as the reciprocal of this one.
-vec2 ipown(vec2 x, int m) {
-  x = ia_ftz(x);
-  if (ia_empty(x)) return x;
-  if (m == 0) return vec2(1.0);
-  if (m == 1) return x;
-  bool odd = (m & 1) != 0;
-  vec2 r;
-  if (x.x >= 0.0) r = vec2(ia_pow_chain(x.x, m, false), ia_pow_chain(x.y, m, true));
-  else if (x.y <= 0.0) r = odd ? vec2(-ia_pow_chain(-x.x, m, true), -ia_pow_chain(-x.y, m, false))
-                               : vec2(ia_pow_chain(-x.y, m, false), ia_pow_chain(-x.x, m, true));
-  else r = odd ? vec2(-ia_pow_chain(-x.x, m, true), ia_pow_chain(x.y, m, true))
-               : vec2(0.0, ia_pow_chain(max(-x.x, x.y), m, true));
-  return r;
-}
+//@ fn ipown_chain requires ia_step
+// x^n is emitted per literal n by the backend (pown.cpp: `vec2 ipown_N(vec2)`),
+// square-and-multiply on magnitudes written out for that n, so no loop counts
+// against a driver's loop limit (see cast_ray) and only the products n needs
+// are compiled. Each product is stepped outward (toward -inf for the lower
+// chain, clamped at 0): never NaN, overflow saturates.
+float ia_pow_round(float p, bool up) { return up ? ia_up(p, 2) : max(ia_dn(p, 2), 0.0); }

@@ -1,15 +1,21 @@
-// Hit records and shading (docs/rendering.md). Uses the generated
-// surface_point / material_point and the baked material arrays.
+// The camera ray, hit records and shading (docs/rendering.md). Uses from the
+// scene part: surface_point, material_point, NORMAL_H and the material arrays.
 
-//@ fn env
+// Pixel (i, j from the top) looks through ((2(i+.5)/W - 1) tan W/H, (1 - 2(j+.5)/H) tan);
+// gl_FragCoord counts from the bottom, so both reduce to 2 FragCoord / size - 1.
+vec3 camera_dir() {
+  vec2 q = 2.0 * gl_FragCoord.xy / u_resolution - 1.0;
+  float px = q.x * u_tan_half_fov * (u_resolution.x / u_resolution.y);
+  float py = q.y * u_tan_half_fov;
+  return normalize(u_forward + px * u_right + py * u_up);
+}
+
 vec3 env(vec3 d) {
   return mix(vec3(0.92, 0.93, 0.96), vec3(0.38, 0.52, 0.78), clamp(0.5 + 0.5 * d.y, 0.0, 1.0));
 }
 
-//@ fn light_dir
 vec3 light_dir() { return normalize(-0.35 * u_right + 0.6 * u_up - 0.7 * u_forward); }
 
-//@ fn hit_normal
 // Central differences of the surface field, facing the ray; -d when the
 // gradient vanishes or is not finite. A loop keeps surface_point inlined twice.
 vec3 hit_normal(vec3 p, vec3 d) {
@@ -24,7 +30,6 @@ vec3 hit_normal(vec3 p, vec3 d) {
   return dot(n, d) > 0.0 ? -n : n;
 }
 
-//@ fn material_at
 int material_at(vec3 p) {
   float m = material_point(p);
   // A NaN or out-of-range id falls back to the default material, as on the CPU.
@@ -32,24 +37,11 @@ int material_at(vec3 p) {
   return (m == m && r >= 0.0 && r <= float(NUM_MATERIALS - 1)) ? int(r) : 0;
 }
 
-//@ fn vis_none
-float vis_at(vec3 p, vec3 n) { return 1.0; }
-
-//@ fn shade_local requires light_dir
-// Blinn-Phong with the directional light; vis_at (emitted before) says
-// whether the light reaches p.
-vec3 shade_local(vec3 p, vec3 d, vec3 n, int m) {
+// Blinn-Phong with the directional light; vis (1 or 0) says whether the
+// light reaches p (a shadow ray, with shadows).
+vec3 shade_local(vec3 p, vec3 d, vec3 n, int m, float vis) {
   vec3 L = light_dir();
-  float vis = vis_at(p, n);
   vec3 H = normalize(L - d);
   return MAT_COLOR[m] * (0.12 + 0.88 * max(dot(n, L), 0.0) * vis)
        + MAT_SPECULAR[m] * pow(max(dot(n, H), 0.0), MAT_SHININESS[m]) * vis;
-}
-
-//@ fn shade_env requires shade_local env
-// Without traced reflections a reflective material mixes in the environment.
-vec3 shade_hit(vec3 p, vec3 d, vec3 n, int m) {
-  vec3 c = shade_local(p, d, n, m);
-  float r = MAT_REFLECT[m];
-  return r > 0.0 ? mix(c, env(reflect(d, n)), r) : c;
 }

@@ -1,17 +1,7 @@
-// Primary rays and the stackless interval bisection (docs/rendering.md).
-// Uses the generated F_interval and the baked constants B_LO, B_HI.
+// The stackless interval bisection along one ray (docs/rendering.md). Uses
+// from the backend's scene part: F_interval, ray_axis, INF, B_LO, B_HI and
+// the uniform u_max_steps (docs/glsl-interface.md).
 
-//@ fn camera_dir
-// Pixel (i, j from the top) looks through ((2(i+.5)/W - 1) tan W/H, (1 - 2(j+.5)/H) tan);
-// gl_FragCoord counts from the bottom, so both reduce to 2 FragCoord / size - 1.
-vec3 camera_dir() {
-  vec2 q = 2.0 * gl_FragCoord.xy / u_resolution - 1.0;
-  float px = q.x * u_tan_half_fov * (u_resolution.x / u_resolution.y);
-  float py = q.y * u_tan_half_fov;
-  return normalize(u_forward + px * u_right + py * u_up);
-}
-
-//@ fn ray_box requires base
 // Slab test against the bounds: [t0, t1] with t0 >= tmin, false when empty.
 bool ray_box(vec3 o, vec3 d, float tmin, out float t0, out float t1) {
   t0 = tmin;
@@ -28,22 +18,6 @@ bool ray_box(vec3 o, vec3 d, float tmin, out float t0, out float t1) {
   return t0 <= t1;
 }
 
-//@ fn ray_axis requires ia_step
-// o + T d over a segment T, enclosed outward (2 steps per + and *). A
-// denormal o or d, which the arithmetic may read as 0, counts as the
-// interval from 0 to FLT_MIN of its sign.
-vec2 ray_axis(float o, float d, vec2 T) {
-  vec2 O = ia_ftz(vec2(o));
-  T = ia_ftz(T);
-  int dm = floatBitsToInt(d) & 0x7fffffff;
-  precise vec2 p = d >= 0.0 ? T * d : T.yx * d;
-  if (dm != 0 && dm < 0x00800000) p = vec2(-1.0, 1.0) * (max(abs(T.x), abs(T.y)) * IA_FLT_MIN);
-  precise float lo = O.x + ia_dn(p.x, 2);
-  precise float hi = O.y + ia_up(p.y, 2);
-  return vec2(ia_dn(lo, 2), ia_up(hi, 2));
-}
-
-//@ fn cast_ray requires ray_box ray_axis
 struct Hit {
   bool hit;
   float t;    // along the unit ray; INF for a miss
@@ -63,6 +37,7 @@ float seg_end(float t0, float t1, uint k, int depth) {
 // loop limit, which ends a loop early as if its condition had failed
 // (llvmpipe allows 65535 iterations of all loops together, per fragment
 // group). Either way a conservative hit, never a silent miss.
+// main calls it once (one loop serves every ray), so the field is compiled once.
 Hit cast_ray(vec3 o, vec3 d, float tmin, float eps) {
   Hit h = Hit(false, INF, 0);
   float t0, t1;
