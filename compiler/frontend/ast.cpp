@@ -12,8 +12,43 @@ const char* type_name(Type t) {
     case Type::Vec4: return "vec4";
     case Type::Shape: return "shape";
     case Type::Material: return "material";
+    case Type::NumArray: return "num[]";
+    case Type::Vec2Array: return "vec2[]";
+    case Type::Vec3Array: return "vec3[]";
+    case Type::Vec4Array: return "vec4[]";
+    case Type::ShapeArray: return "shape[]";
   }
   return "<error>";
+}
+
+bool is_array(Type t) { return element_type(t) != Type::Error; }
+
+Type array_of(Type element) {
+  switch (element) {
+    case Type::Num: return Type::NumArray;
+    case Type::Vec2: return Type::Vec2Array;
+    case Type::Vec3: return Type::Vec3Array;
+    case Type::Vec4: return Type::Vec4Array;
+    case Type::Shape: return Type::ShapeArray;
+    case Type::Error: case Type::Bool: case Type::Material: case Type::NumArray: case Type::Vec2Array:
+    case Type::Vec3Array: case Type::Vec4Array: case Type::ShapeArray:
+      return Type::Error;
+  }
+  return Type::Error;
+}
+
+Type element_type(Type array) {
+  switch (array) {
+    case Type::NumArray: return Type::Num;
+    case Type::Vec2Array: return Type::Vec2;
+    case Type::Vec3Array: return Type::Vec3;
+    case Type::Vec4Array: return Type::Vec4;
+    case Type::ShapeArray: return Type::Shape;
+    case Type::Error: case Type::Bool: case Type::Num: case Type::Vec2: case Type::Vec3: case Type::Vec4:
+    case Type::Shape: case Type::Material:
+      return Type::Error;
+  }
+  return Type::Error;
 }
 
 const char* unary_op_spelling(UnaryOp op) {

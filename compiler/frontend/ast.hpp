@@ -11,8 +11,15 @@
 
 namespace csg::fe {
 
-enum class Type : unsigned char { Error, Num, Bool, Vec2, Vec3, Vec4, Shape, Material };
-const char* type_name(Type t);  // "num", "vec3", ... ("<error>" for Error)
+enum class Type : unsigned char {
+  Error, Num, Bool, Vec2, Vec3, Vec4, Shape, Material,
+  // Arrays (their length is known once calls are inlined, not in the type).
+  NumArray, Vec2Array, Vec3Array, Vec4Array, ShapeArray,
+};
+const char* type_name(Type t);  // "num", "vec3", "vec3[]", ... ("<error>" for Error)
+bool is_array(Type t);
+Type array_of(Type element);    // Error for bool, material and arrays
+Type element_type(Type array);  // Error for a non-array
 
 enum class UnaryOp : unsigned char { Neg, Not };
 enum class BinaryOp : unsigned char {
@@ -26,6 +33,7 @@ const char* binary_op_spelling(BinaryOp op);  // "+", "in", "|", ...
 
 enum class ExprKind : unsigned char {
   Number, Bool, Name, Unary, Binary, Call, Member, If, Block, ShapeLit,
+  ArrayLit, Index, Comprehension,
 };
 
 struct Expr {
@@ -88,6 +96,32 @@ struct IfExpr : Expr {
   ExprPtr cond, then_expr, else_expr;
   IfExpr(Span s, ExprPtr c, ExprPtr t, ExprPtr e)
       : Expr(ExprKind::If, s), cond(std::move(c)), then_expr(std::move(t)), else_expr(std::move(e)) {}
+};
+
+// `[a, b, c]`: at least one element.
+struct ArrayLitExpr : Expr {
+  std::vector<ExprPtr> elements;
+  ArrayLitExpr(Span s, std::vector<ExprPtr> e) : Expr(ExprKind::ArrayLit, s), elements(std::move(e)) {}
+};
+// `a[i]`: i a constant once calls are inlined and loops unrolled.
+struct IndexExpr : Expr {
+  ExprPtr object, index;
+  IndexExpr(Span s, ExprPtr o, ExprPtr i) : Expr(ExprKind::Index, s), object(std::move(o)), index(std::move(i)) {}
+};
+// `for NAME in LO..HI` (lo set, array null) or `for NAME in ARRAY` (array set).
+struct ForClause {
+  std::string name;
+  Span name_span;
+  Span span;  // from 'for' to the end of the range or array
+  ExprPtr lo, hi, array;
+};
+// `[element for i in 0..n for j in 0..m]`: unrolled by lowering into an
+// array, the last clause varying fastest.
+struct ComprehensionExpr : Expr {
+  ExprPtr element;
+  std::vector<ForClause> clauses;
+  ComprehensionExpr(Span s, ExprPtr e, std::vector<ForClause> c)
+      : Expr(ExprKind::Comprehension, s), element(std::move(e)), clauses(std::move(c)) {}
 };
 
 struct LetDecl {

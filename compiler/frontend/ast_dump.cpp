@@ -90,6 +90,34 @@ class Dumper {
         expr(*s.body, ind + 1);
         break;
       }
+      case ExprKind::ArrayLit: {
+        open(ind, "array", e.span);
+        for (const ExprPtr& el : static_cast<const ArrayLitExpr&>(e).elements) expr(*el, ind + 1);
+        break;
+      }
+      case ExprKind::Index: {
+        const auto& i = static_cast<const IndexExpr&>(e);
+        open(ind, "index", e.span);
+        expr(*i.object, ind + 1);
+        expr(*i.index, ind + 1);
+        break;
+      }
+      case ExprKind::Comprehension: {
+        const auto& c = static_cast<const ComprehensionExpr&>(e);
+        open(ind, "for", e.span);
+        expr(*c.element, ind + 1);
+        for (const ForClause& f : c.clauses) {
+          open(ind + 1, (f.array ? "in-array " : "in-range ") + f.name, f.span);
+          if (f.array) {
+            expr(*f.array, ind + 2);
+          } else {
+            expr(*f.lo, ind + 2);
+            expr(*f.hi, ind + 2);
+          }
+          out_ << ')';
+        }
+        break;
+      }
     }
     out_ << ')';
   }

@@ -51,6 +51,7 @@ const char* token_kind_spelling(TokenKind kind) {
     case TokenKind::KwTrue: return "true";
     case TokenKind::KwFalse: return "false";
     case TokenKind::KwBounds: return "bounds";
+    case TokenKind::KwFor: return "for";
     case TokenKind::LParen: return "(";
     case TokenKind::RParen: return ")";
     case TokenKind::LBrace: return "{";
@@ -77,6 +78,7 @@ const char* token_kind_spelling(TokenKind kind) {
     case TokenKind::Pipe: return "|";
     case TokenKind::Amp: return "&";
     case TokenKind::Backslash: return "\\";
+    case TokenKind::DotDot: return "..";
   }
   return "?";
 }
@@ -310,7 +312,7 @@ class Lexer::Impl {
         {"in", TokenKind::KwIn},         {"if", TokenKind::KwIf},       {"then", TokenKind::KwThen},
         {"else", TokenKind::KwElse},     {"and", TokenKind::KwAnd},     {"or", TokenKind::KwOr},
         {"not", TokenKind::KwNot},       {"true", TokenKind::KwTrue},   {"false", TokenKind::KwFalse},
-        {"bounds", TokenKind::KwBounds},
+        {"bounds", TokenKind::KwBounds}, {"for", TokenKind::KwFor},
     };
     for (const Kw& k : kKeywords) {
       if (k.text == w) return k.kind;
@@ -351,7 +353,7 @@ class Lexer::Impl {
       case ',': return one(TokenKind::Comma);
       case ';': return one(TokenKind::Semi);
       case ':': return one(TokenKind::Colon);
-      case '.': return one(TokenKind::Dot);
+      case '.': return n == '.' ? two(TokenKind::DotDot) : one(TokenKind::Dot);
       case '+': return one(TokenKind::Plus);
       case '*': return one(TokenKind::Star);
       case '/': return one(TokenKind::Slash);

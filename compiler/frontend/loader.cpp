@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
+#include <type_traits>
+#include <variant>
 
 #include "compiler/frontend/parser.hpp"
 #include "csg_stdlib_files_embedded.hpp"  // generated: csg_stdlib::kFiles
@@ -191,6 +193,36 @@ std::optional<Program> load_expression(std::string text, SourceManager& sources,
   for (Item& it : m.items) items.push_back(std::move(it));
   m.items = std::move(items);
   return Loader(sources, diags, ReadOptions{}).finish_main(file, "<expr>", std::move(m));
+}
+
+std::vector<std::string> stdlib_modules_defining(const std::string& name) {
+  // Parsed once, on the first unknown name: item names -> modules.
+  static const std::multimap<std::string, std::string> kDefined = [] {
+    std::multimap<std::string, std::string> defined;
+    for (const std::string& module : stdlib_module_names()) {
+      std::string rel = module;
+      std::replace(rel.begin(), rel.end(), '.', '/');
+      const csg::EmbeddedFile* f = find_embedded(rel + ".csg");
+      if (!f) continue;
+      SourceManager sources;
+      DiagEngine diags(sources);
+      const FileId file = sources.add(std::string(kStdlibPrefix) + rel + ".csg", embedded_text(*f));
+      for (const Item& item : parse_module(sources, file, diags).items) {
+        std::visit(
+            [&](const auto& it) {
+              if constexpr (!std::is_same_v<std::decay_t<decltype(it)>, ImportItem>) defined.emplace(it.name, module);
+            },
+            item);
+      }
+    }
+    return defined;
+  }();
+  std::vector<std::string> out;
+  auto [b, e] = kDefined.equal_range(name);
+  for (auto it = b; it != e; ++it) out.push_back(it->second);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::vector<std::string> stdlib_module_names() {

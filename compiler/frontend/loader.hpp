@@ -34,5 +34,7 @@ std::optional<Program> load_expression(std::string text, SourceManager& sources,
 
 // The names of the embedded stdlib modules ("primitives", ...), sorted.
 std::vector<std::string> stdlib_module_names();
+// The stdlib modules whose top level defines `name` (for "add 'import X;'" hints), sorted.
+std::vector<std::string> stdlib_modules_defining(const std::string& name);
 
 }  // namespace csg::fe

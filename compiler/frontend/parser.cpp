@@ -213,7 +213,7 @@ class Parser {
       case TokenKind::Plus: case TokenKind::Minus: case TokenKind::Star: case TokenKind::Slash:
       case TokenKind::Caret: case TokenKind::Lt: case TokenKind::Le: case TokenKind::Gt: case TokenKind::Ge:
       case TokenKind::EqEq: case TokenKind::Ne: case TokenKind::Pipe: case TokenKind::Amp:
-      case TokenKind::Backslash:
+      case TokenKind::Backslash: case TokenKind::KwFor: case TokenKind::DotDot:
         break;
     }
     fail(DiagKind::ExpectedItem, "expected an item (import, param, let, fn or scene)");
@@ -351,7 +351,21 @@ class Parser {
     return it;
   }
 
+  // type := base ('[' ']')?  -- an array of num, vecN or shape.
   std::pair<Type, Span> type() {
+    auto [t, s] = base_type();
+    if (!at(TokenKind::LBracket)) return {t, s};
+    advance();
+    Token close = expect(TokenKind::RBracket, "after '[' in an array type ('num[]')");
+    Span all = join(s, close.span);
+    Type a = array_of(t);
+    if (a == Type::Error)
+      fail_span(DiagKind::ExpectedType, all,
+                fmt::format("there are no arrays of {} (only of num, vec2, vec3, vec4 and shape)", type_name(t)));
+    return {a, all};
+  }
+
+  std::pair<Type, Span> base_type() {
     const Token& t = tok();
     if (t.kind == TokenKind::KwShape) return {Type::Shape, advance().span};
     if (t.kind == TokenKind::Ident) {
@@ -362,7 +376,7 @@ class Parser {
         if (n.name == t.text) return {n.type, advance().span};
       }
     }
-    fail(DiagKind::ExpectedType, "expected a type (num, bool, vec2, vec3, vec4, shape or material)");
+    fail(DiagKind::ExpectedType, "expected a type (num, bool, vec2, vec3, vec4, shape or material, or an array: num[])");
   }
 
   // ---- expressions ----
@@ -371,6 +385,8 @@ class Parser {
     if (!at(TokenKind::KwIf)) return chain(0);  // level 0: or
     Token kw = advance();
     P c = expr();
+    if (at(TokenKind::Assign))
+      fail(DiagKind::ExpectedToken, "expected 'then' after 'if' condition (equality is '==': HyperFun's 'a = 1' is 'a == 1' here)");
     expect(TokenKind::KwThen, "after 'if' condition");
     P a = expr();
     expect(TokenKind::KwElse, "after 'then' branch ('if' needs an 'else')");
@@ -457,6 +473,7 @@ class Parser {
       case TokenKind::Colon: case TokenKind::Dot: case TokenKind::Arrow: case TokenKind::Assign:
       case TokenKind::Plus: case TokenKind::Minus: case TokenKind::Star: case TokenKind::Slash:
       case TokenKind::Caret: case TokenKind::Pipe: case TokenKind::Amp: case TokenKind::Backslash:
+      case TokenKind::KwFor: case TokenKind::DotDot:
         break;
     }
     return false;
@@ -510,6 +527,15 @@ class Parser {
     for (;;) {
       if (at(TokenKind::LParen)) {
         e = call(std::move(e));
+      } else if (at(TokenKind::LBracket)) {
+        Token open = advance();
+        AllowIn in(*this, true);
+        P index = expr();
+        if (!at(TokenKind::RBracket)) fail_with_open(open, "expected ']' after the index");
+        Token close = advance();
+        Span s = join(e.e->span, close.span);
+        std::uint32_t h = 1 + std::max(e.h, index.h);
+        e = node(std::make_unique<IndexExpr>(s, std::move(e.e), std::move(index.e)), h);
       } else if (at(TokenKind::Dot)) {
         advance();
         Token field = expect_ident("a field name after '.'");
@@ -536,6 +562,17 @@ class Parser {
         a.name_span = name.span;
       }
       P v = expr();
+      if (at(TokenKind::KwFor)) {
+        // `sum(e for i in 0..n)` folds the array `[e for i in 0..n]`: its only argument.
+        if (!args.empty() || a.name) fail(DiagKind::ExpectedToken, "expected ',' or ')' after call argument ('for' makes the only argument of a call)");
+        const Span start = v.e->span;
+        v = comprehension(std::move(v), start);
+        h = std::max(h, v.h);
+        a.value = std::move(v.e);
+        args.push_back(std::move(a));
+        if (!at(TokenKind::RParen)) fail_with_open(open, "expected ')' after the 'for' clauses of a fold");
+        break;
+      }
       h = std::max(h, v.h);
       a.value = std::move(v.e);
       args.push_back(std::move(a));
@@ -590,6 +627,8 @@ class Parser {
       }
       case TokenKind::LBrace:
         return block();
+      case TokenKind::LBracket:
+        return array();
       case TokenKind::KwIf:
         fail(DiagKind::ExpectedExpression,
              "expected an expression (an 'if' expression must be put in parentheses here)");
@@ -597,15 +636,74 @@ class Parser {
       case TokenKind::KwParam: case TokenKind::KwLet: case TokenKind::KwFn: case TokenKind::KwScene:
       case TokenKind::KwIn: case TokenKind::KwThen: case TokenKind::KwElse: case TokenKind::KwAnd:
       case TokenKind::KwOr: case TokenKind::KwNot: case TokenKind::KwBounds: case TokenKind::RParen:
-      case TokenKind::RBrace: case TokenKind::LBracket: case TokenKind::RBracket: case TokenKind::Comma:
+      case TokenKind::RBrace: case TokenKind::RBracket: case TokenKind::Comma:
       case TokenKind::Semi: case TokenKind::Colon: case TokenKind::Dot: case TokenKind::Arrow:
       case TokenKind::Assign: case TokenKind::Plus: case TokenKind::Minus: case TokenKind::Star:
       case TokenKind::Slash: case TokenKind::Caret: case TokenKind::Lt: case TokenKind::Le: case TokenKind::Gt:
       case TokenKind::Ge: case TokenKind::EqEq: case TokenKind::Ne: case TokenKind::Pipe: case TokenKind::Amp:
-      case TokenKind::Backslash:
+      case TokenKind::Backslash: case TokenKind::KwFor: case TokenKind::DotDot:
         break;
     }
     fail(DiagKind::ExpectedExpression, "expected an expression");
+  }
+
+  // array := '[' expr (',' expr)* ','? ']' | '[' expr for_clause+ ']'
+  P array() {
+    Token open = advance();
+    Nest nest(*this);
+    AllowIn in(*this, true);
+    if (at(TokenKind::RBracket))
+      fail(DiagKind::ExpectedExpression, "expected an array element (an array has at least one)");
+    P first = expr();
+    if (at(TokenKind::KwFor)) {
+      P c = comprehension(std::move(first), open.span);
+      if (!at(TokenKind::RBracket)) fail_with_open(open, "expected ']' after the 'for' clauses");
+      Token close = advance();
+      c.e->span = join(open.span, close.span);
+      return c;
+    }
+    std::vector<ExprPtr> elements;
+    std::uint32_t h = first.h;
+    elements.push_back(std::move(first.e));
+    while (accept(TokenKind::Comma) && !at(TokenKind::RBracket)) {
+      P e = expr();
+      h = std::max(h, e.h);
+      elements.push_back(std::move(e.e));
+    }
+    if (!at(TokenKind::RBracket)) fail_with_open(open, "expected ',' or ']' after an array element");
+    Token close = advance();
+    return node(std::make_unique<ArrayLitExpr>(join(open.span, close.span), std::move(elements)), h + 1);
+  }
+
+  // for_clause := 'for' IDENT 'in' (csg_expr '..' csg_expr | csg_expr)
+  P comprehension(P element, Span start) {
+    std::vector<ForClause> clauses;
+    std::uint32_t h = element.h;
+    while (at(TokenKind::KwFor)) {
+      ForClause c;
+      Token kw = advance();
+      Token name = expect_ident("a loop variable after 'for'");
+      c.name = std::string(name.text);
+      c.name_span = name.span;
+      expect(TokenKind::KwIn, "after the loop variable ('for i in 0..n' or 'for c in array')");
+      AllowIn no_in(*this, false);
+      P first = chain(kUnionLevel);
+      h = std::max(h, first.h);
+      Span end = first.e->span;
+      if (accept(TokenKind::DotDot)) {
+        P hi = chain(kUnionLevel);
+        h = std::max(h, hi.h);
+        end = hi.e->span;
+        c.lo = std::move(first.e);
+        c.hi = std::move(hi.e);
+      } else {
+        c.array = std::move(first.e);
+      }
+      c.span = join(kw.span, end);
+      clauses.push_back(std::move(c));
+    }
+    Span s = join(start, clauses.back().span);
+    return node(std::make_unique<ComprehensionExpr>(s, std::move(element.e), std::move(clauses)), h + 1);
   }
 
   // block := '{' let* expr '}'. Errors inside are recovered from here.

@@ -33,9 +33,9 @@ Prec prec(const Expr& e) {
     case ExprKind::If: return kIf;
     case ExprKind::Unary: return static_cast<const UnaryExpr&>(e).op == UnaryOp::Not ? kNot : kNeg;
     case ExprKind::Binary: return binary_prec(static_cast<const BinaryExpr&>(e).op);
-    case ExprKind::Call: case ExprKind::Member: return kPostfix;
+    case ExprKind::Call: case ExprKind::Member: case ExprKind::Index: return kPostfix;
     case ExprKind::Number: case ExprKind::Bool: case ExprKind::Name: case ExprKind::Block:
-    case ExprKind::ShapeLit:
+    case ExprKind::ShapeLit: case ExprKind::ArrayLit: case ExprKind::Comprehension:
       return kPrimary;
   }
   return kPrimary;
@@ -133,6 +133,41 @@ class Printer {
         out += "shape ";
         bare(*static_cast<const ShapeLitExpr&>(e).body, false);
         break;
+      case ExprKind::ArrayLit: {
+        const auto& a = static_cast<const ArrayLitExpr&>(e);
+        out += '[';
+        for (std::size_t i = 0; i < a.elements.size(); ++i) {
+          if (i > 0) out += ", ";
+          expr(*a.elements[i], kIf, false);
+        }
+        out += ']';
+        break;
+      }
+      case ExprKind::Index: {
+        const auto& i = static_cast<const IndexExpr&>(e);
+        expr(*i.object, kPostfix, no_in);
+        out += '[';
+        expr(*i.index, kIf, false);
+        out += ']';
+        break;
+      }
+      case ExprKind::Comprehension: {
+        // Always the bracketed form: `sum(e for ...)` reads back as `sum([e for ...])`, the same tree.
+        const auto& c = static_cast<const ComprehensionExpr&>(e);
+        out += '[';
+        expr(*c.element, kIf, false);
+        for (const ForClause& f : c.clauses) {
+          out += " for " + f.name + " in ";
+          // The range parts are csg_exprs where `in` ends them: comparisons go in parentheses.
+          expr(f.array ? *f.array : *f.lo, kUnion, true);
+          if (!f.array) {
+            out += "..";
+            expr(*f.hi, kUnion, true);
+          }
+        }
+        out += ']';
+        break;
+      }
     }
   }
 

@@ -1,5 +1,6 @@
 # csg_lower: AST -> IR (inlining, closures, scalarized vectors, conditions).
 add_library(csg_lower STATIC
+  arrays.cpp
   calls.cpp
   closures.cpp
   conditions.cpp

@@ -72,6 +72,8 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
   const sema::BuiltinInfo& info = sema::builtin_info(id);
   if (info.positional_only) return vector_constructor(e, sema::vector_constructor_size(id), ctx);
   if (id == Builtin::Material) return Value::material(material_value(e, ctx));
+  if (id == Builtin::Len || id == Builtin::Sum || (e.args.size() == 1 && fe::is_array(e.args[0].value->type)))
+    return call_array_builtin(e, id, ctx);
   std::vector<sema::FormalParam> formals;
   for (const sema::BuiltinParam& p : info.params) formals.push_back({p.name, !p.required, std::nullopt});
   sema::BoundArgs bound = sema::bind_arguments(formals, e.args, info.name, e.span);
@@ -155,6 +157,8 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
       return Value::of_shape(new_shape(node));
     }
     case Builtin::Material: return Value::material(material_value(e, ctx));
+    case Builtin::Len:
+    case Builtin::Sum: return call_array_builtin(e, id, ctx);  // not reached: routed above
   }
   internal_error("lowering: unknown built-in");
 }

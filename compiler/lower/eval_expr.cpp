@@ -38,6 +38,12 @@ Value Value::of_shape(const ShapeNode* s) {
   out.shape = s;
   return out;
 }
+Value Value::array(std::vector<Value> items) {
+  Value out;
+  out.kind = Kind::Array;
+  out.items = std::make_shared<const std::vector<Value>>(std::move(items));
+  return out;
+}
 
 EnvRef Lowerer::bind(EnvRef parent, const std::string& name, Value value) {
   auto env = std::make_shared<Env>();
@@ -82,6 +88,9 @@ Value Lowerer::eval(const fe::Expr& e, const Ctx& ctx) {
       node.scope = ctx.scope;
       return Value::of_shape(new_shape(node));
     }
+    case fe::ExprKind::ArrayLit: return eval_array_lit(static_cast<const fe::ArrayLitExpr&>(e), ctx);
+    case fe::ExprKind::Index: return eval_index(static_cast<const fe::IndexExpr&>(e), ctx);
+    case fe::ExprKind::Comprehension: return eval_comprehension(static_cast<const fe::ComprehensionExpr&>(e), ctx);
   }
   internal_error("lowering: unknown expression kind");
 }

@@ -25,11 +25,15 @@ std::optional<ir::Module> Lowerer::run() {
   if (program_.modules.empty()) return std::nullopt;
   const std::size_t main = program_.modules.size() - 1;
   const auto& items = program_.modules[main].items;
-  // Every param of the main module is a run-time argument, used or not.
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (std::holds_alternative<fe::ParamItem>(items[i])) param_index({main, i});
-  for (const fe::Item& item : items)
-    if (const auto* scene = std::get_if<fe::SceneItem>(&item)) lower_scene(*scene, main);
+  try {
+    // Every param of the main module is a run-time argument, used or not.
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (std::holds_alternative<fe::ParamItem>(items[i])) param_index({main, i});
+    for (const fe::Item& item : items)
+      if (const auto* scene = std::get_if<fe::SceneItem>(&item)) lower_scene(*scene, main);
+  } catch (const Abort&) {
+    return std::nullopt;  // reported
+  }
   if (failed_) return std::nullopt;
   return std::move(module_);
 }

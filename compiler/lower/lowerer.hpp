@@ -66,6 +66,21 @@ class Lowerer {
   Value call_builtin(const fe::CallExpr& e, sema::Builtin id, const Ctx& ctx);
   Value vector_constructor(const fe::CallExpr& e, int n, const Ctx& ctx);
 
+  // ---- arrays, loops and folds (arrays.cpp) ----
+  // Thrown after an error that leaves no value to go on with (unroll limit, bad index).
+  struct Abort {};
+  // At most this many loop iterations are unrolled in a whole program.
+  static constexpr std::size_t kMaxUnrolled = 65536;
+  [[noreturn]] void abort_with(fe::DiagKind kind, fe::Span span, const std::string& message);
+  std::shared_ptr<const std::vector<Value>> eval_array(const fe::Expr& e, const Ctx& ctx);
+  Value eval_array_lit(const fe::ArrayLitExpr& e, const Ctx& ctx);
+  Value eval_index(const fe::IndexExpr& e, const Ctx& ctx);
+  Value eval_comprehension(const fe::ComprehensionExpr& e, const Ctx& ctx);
+  void unroll(const fe::ComprehensionExpr& e, std::size_t clause, const Ctx& ctx, std::vector<Value>& out);
+  // An integer that is a compile-time constant once inlined, for an index or a range bound.
+  std::int64_t constant_integer(const fe::Expr& e, const Ctx& ctx, fe::DiagKind kind, const std::string& what);
+  Value call_array_builtin(const fe::CallExpr& e, sema::Builtin id, const Ctx& ctx);
+
   // ---- shapes (closures.cpp) ----
   const ShapeNode* new_shape(ShapeNode node);
   const ShapeNode* combine(ShapeNode::Kind kind, const ShapeNode* a, const ShapeNode* b);
@@ -102,6 +117,7 @@ class Lowerer {
   std::deque<CondNode> conds_;
   std::string material_name_hint_;  // the let being evaluated, to name its material
   bool failed_ = false;
+  std::size_t unrolled_ = 0;  // loop iterations unrolled so far
 };
 
 }  // namespace csg::lower

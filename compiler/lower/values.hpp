@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "compiler/frontend/ast.hpp"
 #include "compiler/ir/ir.hpp"
@@ -30,18 +31,20 @@ struct Scope {
 };
 
 struct Value {
-  enum class Kind : unsigned char { Num, Vec, Bool, Material, Shape };
+  enum class Kind : unsigned char { Num, Vec, Bool, Material, Shape, Array };
   Kind kind = Kind::Num;
   std::array<ValueId, 4> c{};  // Num: c[0]; Vec: c[0..n); Material: c[0], the id as a number
   int n = 1;
   const CondNode* cond = nullptr;    // Bool
   const ShapeNode* shape = nullptr;  // Shape
+  std::shared_ptr<const std::vector<Value>> items;  // Array: its elements (num, vec or shape values)
 
   static Value number(ValueId v);
   static Value vector(const ValueId* comps, int n);
   static Value condition(const CondNode* c);
   static Value material(ValueId id);
   static Value of_shape(const ShapeNode* s);
+  static Value array(std::vector<Value> items);
 };
 
 struct Env {

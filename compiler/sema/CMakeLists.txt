@@ -2,9 +2,11 @@
 add_library(csg_sema STATIC
   binding.cpp
   builtins.cpp
+  check_array.cpp
   check_call.cpp
   check_expr.cpp
   check_types.cpp
+  hyperfun_names.cpp
   consteval.cpp
   scope.cpp
   sema.cpp

@@ -56,6 +56,8 @@ constexpr BuiltinInfo kBuiltins[] = {
     {Builtin::Complement, "complement", kA, false},
     {Builtin::Paint, "paint", kPaint, false},
     {Builtin::Material, "material", kMaterial, false},
+    {Builtin::Len, "len", kA, false},
+    {Builtin::Sum, "sum", kA, false},
 };
 
 }  // namespace

@@ -17,6 +17,8 @@ enum class Builtin : unsigned char {
   Dot, Length, Normalize, Cross,
   Union, Intersection, Difference, Complement,
   Paint, Material,
+  // arrays: len(a), sum(a); union/intersection/min/max also fold one array
+  Len, Sum,
 };
 
 struct BuiltinParam {

@@ -87,6 +87,9 @@ Type Checker::check_fn_call(fe::CallExpr& e, TopLevelRef fn_ref, const fe::NameE
 Type Checker::check_builtin_call(fe::CallExpr& e, Builtin id) {
   const BuiltinInfo& info = builtin_info(id);
   if (info.positional_only) return check_vector_constructor(e, id);
+  const bool foldable = id == Builtin::Union || id == Builtin::Intersection || id == Builtin::Min || id == Builtin::Max;
+  if (id == Builtin::Len || id == Builtin::Sum || (foldable && e.args.size() == 1 && !e.args[0].name))
+    return check_array_builtin(e, id);
   std::vector<FormalParam> formals;
   for (const BuiltinParam& p : info.params) formals.push_back({p.name, !p.required, std::nullopt});
   BoundArgs bound = bind_arguments(formals, e.args, info.name, e.span);
@@ -208,6 +211,8 @@ Type Checker::check_builtin_types(fe::CallExpr& e, Builtin id, const std::vector
       ok = expect(arg(1), Type::Material, name) && ok;
       return ok ? Type::Shape : Type::Error;
     }
+    case Builtin::Len:
+    case Builtin::Sum: return Type::Error;  // not reached: check_builtin_call routes them to check_array_builtin
     case Builtin::Material: {
       const auto& params = builtin_info(id).params;
       bool ok = true;

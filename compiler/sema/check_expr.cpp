@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "compiler/sema/checker.hpp"
+#include "compiler/sema/hyperfun_names.hpp"
 #include "compiler/sema/suggest.hpp"
 
 namespace csg::sema {
@@ -88,7 +89,7 @@ const NameBinding* Checker::resolve(const fe::NameExpr& e) {
       return nullptr;
     }
     if (!found.found) {
-      diags_.error(fe::DiagKind::UnknownName, e.span, "unknown name '" + e.name + "'" + did_you_mean(e.name, visible_names()));
+      diags_.error(fe::DiagKind::UnknownName, e.span, "unknown name '" + e.name + "'" + unknown_name_hint(e.name));
       return nullptr;
     }
     b.top = *found.found;
@@ -98,6 +99,21 @@ const NameBinding* Checker::resolve(const fe::NameExpr& e) {
     else b.kind = NameBinding::Kind::TopFn;
   }
   return &(bindings_[&e] = b);
+}
+
+std::string Checker::unknown_name_hint(const std::string& name) const {
+  auto import_of = [](const std::string& defined) {
+    std::vector<std::string> modules = fe::stdlib_modules_defining(defined);
+    return modules.empty() ? std::string() : "'import " + modules.front() + ";'";
+  };
+  if (std::string csgc = csgc_name_for_hyperfun(name); !csgc.empty()) {
+    const std::string import = import_of(csgc);
+    return " (HyperFun's " + name + " is '" + csgc + "' here" + (import.empty() ? "" : ", with " + import) +
+           "; its fields are minus HyperFun's, f < 0 inside)";
+  }
+  if (std::string import = import_of(name); !import.empty())
+    return " (the stdlib defines it: add " + import + ")";
+  return did_you_mean(name, visible_names());
 }
 
 Type Checker::binding_value_type(const NameBinding& b, const fe::NameExpr& e) {
@@ -134,6 +150,9 @@ Type Checker::check(fe::Expr& e) {
     case fe::ExprKind::If: t = check_if(static_cast<fe::IfExpr&>(e)); break;
     case fe::ExprKind::Block: t = check_block(static_cast<fe::BlockExpr&>(e)); break;
     case fe::ExprKind::ShapeLit: t = check_shape_lit(static_cast<fe::ShapeLitExpr&>(e)); break;
+    case fe::ExprKind::ArrayLit: t = check_array_lit(static_cast<fe::ArrayLitExpr&>(e)); break;
+    case fe::ExprKind::Index: t = check_index(static_cast<fe::IndexExpr&>(e)); break;
+    case fe::ExprKind::Comprehension: t = check_comprehension(static_cast<fe::ComprehensionExpr&>(e)); break;
   }
   e.type = t;
   return t;

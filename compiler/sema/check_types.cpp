@@ -17,7 +17,12 @@ int components(Type t) {
     case Type::Vec4: return 4;
     case Type::Error:
     case Type::Bool:
-    case Type::Material: return 0;
+    case Type::Material:
+    case Type::NumArray:
+    case Type::Vec2Array:
+    case Type::Vec3Array:
+    case Type::Vec4Array:
+    case Type::ShapeArray: return 0;
   }
   return 0;
 }
@@ -72,6 +77,14 @@ Type Checker::broadcast(const fe::Expr& lhs, const fe::Expr& rhs, const std::str
 
 Type Checker::unify(const fe::Expr& first, const fe::Expr& second, const std::string& context) {
   Type a = first.type, b = second.type;
+  for (const fe::Expr* e : {&first, &second}) {
+    if (fe::is_array(e->type)) {
+      diags_.error(fe::DiagKind::TypeMismatch, e->span,
+                   "type mismatch" + in_context(context) + ": an array cannot be chosen at run time (found " +
+                       fe::type_name(e->type) + "; choose its elements instead)");
+      return Type::Error;
+    }
+  }
   if (a == Type::Error) return b;
   if (b == Type::Error || a == b) return a;
   if (compatible(a, b)) return Type::Shape;  // num and shape: the num becomes a shape

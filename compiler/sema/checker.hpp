@@ -53,6 +53,8 @@ class Checker {
   // Resolves and records a name; reports unknown/ambiguous names (nullptr then).
   const NameBinding* resolve(const fe::NameExpr& e);
   std::vector<std::string> visible_names() const;
+  // " (the stdlib defines it: add 'import primitives;')", a HyperFun spelling's csgc name, or did-you-mean.
+  std::string unknown_name_hint(const std::string& name) const;
   fe::Type binding_value_type(const NameBinding& b, const fe::NameExpr& e);
 
   // ---- expressions (check_expr.cpp) ----
@@ -65,6 +67,13 @@ class Checker {
   fe::Type check_block(fe::BlockExpr& e);
   fe::Type check_shape_lit(fe::ShapeLitExpr& e);
   void check_block_let(fe::LetDecl& let);
+
+  // ---- arrays (check_array.cpp) ----
+  fe::Type array_element(const fe::Expr& e, const std::string& context);
+  fe::Type check_array_lit(fe::ArrayLitExpr& e);
+  fe::Type check_index(fe::IndexExpr& e);
+  fe::Type check_comprehension(fe::ComprehensionExpr& e);
+  fe::Type check_array_builtin(fe::CallExpr& e, Builtin id);
 
   // ---- calls (check_call.cpp) ----
   fe::Type check_call(fe::CallExpr& e);

@@ -17,7 +17,12 @@ int vec_size(Type t) {
     case Type::Error:
     case Type::Bool:
     case Type::Shape:
-    case Type::Material: return 0;
+    case Type::Material:
+    case Type::NumArray:
+    case Type::Vec2Array:
+    case Type::Vec3Array:
+    case Type::Vec4Array:
+    case Type::ShapeArray: return 0;
   }
   return 0;
 }
@@ -109,6 +114,10 @@ ConstResult ConstEvaluator::eval(const fe::Expr& e) {
     case fe::ExprKind::If: return eval_if(static_cast<const fe::IfExpr&>(e));
     case fe::ExprKind::Block: return eval(*static_cast<const fe::BlockExpr&>(e).result);
     case fe::ExprKind::ShapeLit: return dynamic(e.span, "a shape is a field over the point");
+    // Arrays are not constant values here: lowering folds what they give.
+    case fe::ExprKind::ArrayLit:
+    case fe::ExprKind::Index:
+    case fe::ExprKind::Comprehension: return unknown();
   }
   return unknown();
 }
@@ -193,6 +202,11 @@ ConstResult ConstEvaluator::eval_call(const fe::CallExpr& e) {
   if (it == bindings_.end()) return dynamic(e.span, "sampling a shape is not constant");
   if (it->second.kind == NameBinding::Kind::TopFn) return unknown();  // lowering decides after inlining
   if (it->second.kind != NameBinding::Kind::Builtin) return dynamic(e.span, "sampling a shape is not constant");
+  const Builtin called = it->second.builtin;
+  const bool fold = called == Builtin::Union || called == Builtin::Intersection || called == Builtin::Min ||
+                    called == Builtin::Max;
+  if (called == Builtin::Len || called == Builtin::Sum || (fold && e.args.size() == 1))
+    return unknown();  // over an array: lowering decides
   // Built-ins: positional arguments only are folded here (named ones: lowering).
   std::vector<ConstResult> args;
   for (const fe::Arg& arg : e.args) {
@@ -286,6 +300,8 @@ ConstResult ConstEvaluator::eval_call(const fe::CallExpr& e) {
     case Builtin::Complement:
     case Builtin::Paint: return dynamic(e.span, "a shape is a field over the point");
     case Builtin::Material: return unknown();  // materials are not numbers
+    case Builtin::Len:
+    case Builtin::Sum: return unknown();  // returned above
   }
   return unknown();
 }

@@ -37,6 +37,13 @@ TEST(SourcePrinter, ParenthesesOnlyWherePrecedenceNeedsThem) {
   EXPECT_EQ(printed("scene s = (-x).y + (a + b)(p) + f(1)(2).xy;"), "scene s = (-x).y + (a + b)(p) + f(1)(2).xy;\n");
 }
 
+TEST(SourcePrinter, ArraysAndComprehensions) {
+  // A fold's comprehension argument prints in its bracketed form, the same tree.
+  EXPECT_EQ(printed("scene s = sum(a[i] for i in 0..len(a));"), "scene s = sum([a[i] for i in 0..len(a)]);\n");
+  EXPECT_EQ(printed("scene s = [1, x][0 + 1] + [x for c in (a < b)..2];"),
+            "scene s = [1, x][0 + 1] + [x for c in (a < b)..2];\n");
+}
+
 TEST(SourcePrinter, ItemsAndLiterals) {
   EXPECT_EQ(printed("import a.b; import \"f.csg\";\nparam r = 0.5 in [0, 1e300];\n"
                     "let k: num = 2.5e-7;\nfn f(a: vec3, b: num = 1) -> shape { let c = a; c.x - b }\n"
@@ -62,6 +69,9 @@ TEST(SourcePrinter, RoundTrips) {
            "fn f() = 0; fn g(a: bool) -> bool = a;",
            "scene s = 0.1 + 1e-320 + 123456789012345678901234567890 + .5;",
            "scene s = 1.x + 2 .y;",
+           "fn f(a: num[], b: shape[]) -> vec3[] = [vec3(a[0]), vec3(len(b))];",
+           "scene s = sum(x * i for i in 0..n - 1 for c in [x < 1, 2][0]) + a[1][2] + [1, 2,][i];",
+           "scene s = union(if c then a else b for i in (a in b)..(x < 1));",
        }) {
     EXPECT_EQ(round_trip(text), "") << text;
   }

@@ -43,6 +43,23 @@ void for_each_expr(const fe::Expr& e, const std::function<void(const fe::Expr&)>
       break;
     }
     case fe::ExprKind::ShapeLit: for_each_expr(*static_cast<const fe::ShapeLitExpr&>(e).body, f); break;
+    case fe::ExprKind::ArrayLit:
+      for (const auto& el : static_cast<const fe::ArrayLitExpr&>(e).elements) for_each_expr(*el, f);
+      break;
+    case fe::ExprKind::Index: {
+      const auto& i = static_cast<const fe::IndexExpr&>(e);
+      for_each_expr(*i.object, f);
+      for_each_expr(*i.index, f);
+      break;
+    }
+    case fe::ExprKind::Comprehension: {
+      const auto& c = static_cast<const fe::ComprehensionExpr&>(e);
+      for (const auto& clause : c.clauses)
+        for (const auto* part : {clause.lo.get(), clause.hi.get(), clause.array.get()})
+          if (part) for_each_expr(*part, f);
+      for_each_expr(*c.element, f);
+      break;
+    }
   }
 }
 
