@@ -31,6 +31,25 @@ double smBox(V3 q) { return hf::block(q, {-0.6, -0.3, -0.9}, 1.2, 0.6, 1.8); }
 double smBall(V3 q) { return hf::sphere(q, {0.1, 0, 0}, 0.8); }
 const V3 kC1{-0.5, 0, 0}, kC2{0.45, 0.1, 0}, kC3{0, 0.6, -0.2};  // soft.csg's
 
+// arrays.csg's helix centres and trefoil polyline, computed here apart from the .csg.
+double helix_blobby(V3 x) {
+  double f = 0;
+  for (int i = 0; i < 50; ++i) {
+    const V3 c{0.9 * std::cos(0.4 * i), 0.9 * std::sin(0.4 * i), -1.2 + 0.05 * i};
+    f += std::exp(-12 * hf::dist2(x, c));
+  }
+  return f - 0.5;
+}
+V3 trefoil(double s) {
+  return {0.4 * (std::sin(s) + 2 * std::sin(2 * s)), 0.4 * (std::cos(s) - 2 * std::cos(2 * s)), -0.4 * std::sin(3 * s)};
+}
+double knot_curve(V3 x) {
+  double f = 0;
+  for (int i = 0; i < 200; ++i)
+    f += hf::conv_line_term(x, trefoil(6.283185307179586 * i / 200), trefoil(6.283185307179586 * (i + 1) / 200), 6);
+  return f - 0.2;
+}
+
 const Case kCases[] = {
     {"primitives", "sphere", [](double x, double y, double z, double) { return hf::sphere({x, y, z}, kC, 1.1); }},
     {"primitives", "ellipsoid",
@@ -143,6 +162,15 @@ const Case kCases[] = {
     {"convolution", "conv_triangle_long_31",
      [](double x, double y, double z, double) {
        return hf::conv_triangle_term({x, y, z}, {0.9, -0.3, -0.2}, {0.1, 0.6, 0.1}, {-0.9, -0.4, 0}, 2.5) - 0.4;
+     }},
+    {"arrays", "blobby50", [](double x, double y, double z, double) { return helix_blobby({x, y, z}); }},
+    {"arrays", "curve200", [](double x, double y, double z, double) { return knot_curve({x, y, z}); }},
+    {"arrays", "blobby_ab",
+     [](double x, double y, double z, double) { return hf::blobby({x, y, z}, {{kC1, 2, 0.7}, {kC2, 5, 1.4}, {kC3, 3, 1}}, 0.4); }},
+    {"arrays", "mesh",
+     [](double x, double y, double z, double) {
+       const V3 v0{-0.7, -0.5, 0}, v1{0.8, -0.3, 0.2}, v2{0.1, 0.7, -0.1}, v3{0.2, -0.9, -0.4};
+       return hf::conv_triangle_term({x, y, z}, v0, v1, v2, 3) + hf::conv_triangle_term({x, y, z}, v0, v3, v1, 3) - 0.5;
      }},
     // HyperFun adds the noise to a field: F + a N is f - a N' here.
     {"noise", "noise",
