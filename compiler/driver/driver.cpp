@@ -95,6 +95,13 @@ std::unique_ptr<Compilation> compile_expression(std::string text, const CompileO
   return c;
 }
 
+std::string unknown_scene_message(const ir::Module& m, const std::string& name) {
+  if (name.empty() || m.find_scene(name)) return "";
+  std::string known;
+  for (const auto& s : m.scenes) known += (known.empty() ? "" : ", ") + s.name;
+  return "--scene '" + name + "': no such scene (scenes: " + (known.empty() ? "none" : known) + ")";
+}
+
 const ir::Function* select_scene(Compilation& c, const std::string& name) {
   const ir::Module& m = *c.module;
   fe::Span where{0, 0, 0};

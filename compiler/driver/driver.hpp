@@ -45,5 +45,9 @@ std::unique_ptr<Compilation> compile_expression(std::string text, const CompileO
 // Picks the scene: the named one; else "main"; else the only one. Reports
 // unknown-scene / ambiguous-scene into c.diags (located at the file start).
 const ir::Function* select_scene(Compilation& c, const std::string& name);
+// For `--scene NAME` naming no scene of the module: a usage error message
+// listing the scenes ("--scene 'c': no such scene (scenes: a, b)"); empty when
+// NAME is empty or a scene. Commands check it before select_scene, exit 2.
+std::string unknown_scene_message(const ir::Module& m, const std::string& name);
 
 }  // namespace csg::driver

@@ -115,7 +115,7 @@ std::optional<SceneJob> make_job(Compilation& c, const RenderRequest& a, std::os
   return job;
 }
 
-std::optional<PreparedRender> prepare_render(const RenderRequest& a, std::ostream& err) {
+std::optional<PreparedRender> prepare_render(const RenderRequest& a, std::ostream& err, bool* usage_error) {
   const Renderer* renderer = find_renderer(a.renderer);
   if (!renderer) {
     err << "csgc: error: unknown renderer '" << a.renderer << "'\n";
@@ -132,6 +132,11 @@ std::optional<PreparedRender> prepare_render(const RenderRequest& a, std::ostrea
   p.compilation = compile_file(a.file, options);
   if (!p.compilation->ok()) {
     p.compilation->diags.print(err);
+    return std::nullopt;
+  }
+  if (std::string bad = unknown_scene_message(*p.compilation->module, a.scene); !bad.empty()) {
+    err << "csgc: error: " << bad << "\n";
+    if (usage_error) *usage_error = true;
     return std::nullopt;
   }
   auto job = make_job(*p.compilation, a, err);

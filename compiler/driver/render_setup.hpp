@@ -65,6 +65,7 @@ struct PreparedRender {
   std::unique_ptr<Compilation> compilation;
   SceneJob job;  // points into compilation
 };
-std::optional<PreparedRender> prepare_render(const RenderRequest& r, std::ostream& err);
+// *usage_error (when given) is set for a --scene that names no scene (exit 2).
+std::optional<PreparedRender> prepare_render(const RenderRequest& r, std::ostream& err, bool* usage_error = nullptr);
 
 }  // namespace csg::driver

@@ -163,8 +163,15 @@ with tempfile.TemporaryDirectory() as tmp:
           err_has="NAME=VALUE")
     check("ambiguous scene", ["eval", twoscenes, "--point", "1", "2", "3"], 1, err_has="[ambiguous-scene]")
     check("scene by name", ["eval", twoscenes, "--scene", "b", "--point", "1", "2", "3"], 0, out="2\n")
-    check("unknown scene", ["eval", twoscenes, "--scene", "c", "--point", "1", "2", "3"], 1,
-          err_has="[unknown-scene]")
+    # A --scene naming no scene is a usage error listing the scenes, in every command that takes one.
+    check("unknown scene", ["eval", twoscenes, "--scene", "c", "--point", "1", "2", "3"], 2,
+          err_has="--scene 'c': no such scene (scenes: a, b)")
+    check("unknown scene, compile", ["compile", twoscenes, "--scene", "c"], 2, err_has="(scenes: a, b)")
+    check("unknown scene, glsl", ["compile", twoscenes, "--emit", "glsl", "--scene", "c"], 2, err_has="(scenes: a, b)")
+    check("unknown scene, render", ["render", twoscenes, "--scene", "c", "--backend", "reference", "-o",
+                                    os.path.join(tmp, "none.png")], 2, err_has="(scenes: a, b)")
+    check("unknown scene, bench", ["bench", twoscenes, "--scene", "c", "--backend", "reference"], 2,
+          err_has="(scenes: a, b)")
     check("material", ["eval", tour, "--point", "0", "0", "0", "--param", "radius=1.5", "--material"], 0,
           out="-2.25 gold\n")
     painted = os.path.join(tmp, "painted.csg")

@@ -92,7 +92,6 @@ with tempfile.TemporaryDirectory() as tmp:
         ("--camera eye at the scene's centre", ["render", SPHERE, "-o", png, "--size", "8x8", "--backend", "reference",
                                                 "--camera", "eye=0,0,0"]),
         ("--param unknown name", ["eval", SPHERE, "--point", "0", "0", "0", "--param", "nope=1"]),
-        ("--scene unknown", ["eval", SPHERE, "--point", "0", "0", "0", "--scene", "nope"]),
     ]:
         count += 1
         p = subprocess.run([CSGC] + args, capture_output=True, text=True, timeout=60)
@@ -100,6 +99,15 @@ with tempfile.TemporaryDirectory() as tmp:
         print(("ok   " if ok else "FAIL ") + name + ("" if ok else f": exit {p.returncode}, want 1: {p.stderr[:200]!r}"))
         if not ok:
             failures.append(name)
+
+# A --scene that names no scene of the file is a usage error (exit 2) that lists the scenes.
+count += 1
+p = subprocess.run([CSGC, "eval", SPHERE, "--point", "0", "0", "0", "--scene", "nope"], capture_output=True, text=True,
+                   timeout=60)
+ok = p.returncode == 2 and "(scenes: main)" in p.stderr and "internal error" not in p.stderr
+print(("ok   " if ok else "FAIL ") + "--scene unknown" + ("" if ok else f": exit {p.returncode}, want 2: {p.stderr[:200]!r}"))
+if not ok:
+    failures.append("--scene unknown")
 
 print(f"{count - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

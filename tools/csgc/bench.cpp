@@ -134,8 +134,9 @@ int run_bench(const BenchArgs& a) {
   }
   // Honest compile times: Mesa would otherwise reuse its disk cache.
   if (a.render.renderer == "glsl") setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-  auto prepared = driver::prepare_render(a.render, std::cerr);
-  if (!prepared) return kUserError;
+  bool usage_error = false;
+  auto prepared = driver::prepare_render(a.render, std::cerr, &usage_error);
+  if (!prepared) return usage_error ? kUsageError : kUserError;
   const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
   // One GL context and linked program for every frame of the run: the
   // reference and each eps differ in uniforms only.

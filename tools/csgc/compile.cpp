@@ -70,6 +70,10 @@ int run_compile(const CompileArgs& a) {
     c->diags.print(std::cerr);
     return kUserError;
   }
+  if (std::string bad = c->module ? driver::unknown_scene_message(*c->module, a.scene) : ""; !bad.empty()) {
+    std::cerr << "csgc: error: " << bad << "\n";
+    return kUsageError;
+  }
   if (a.emit == "glsl") return emit_glsl(*c, a);
   OutputFile out(a.output);
   if (!out.ok()) return kUserError;

@@ -37,8 +37,9 @@ int run_render(const RenderCommandArgs& a) {
     std::cerr << "csgc: error: -o '" << a.output << "': the output must end in .png or .exr\n";
     return kUsageError;
   }
-  auto prepared = driver::prepare_render(a.render, std::cerr);
-  if (!prepared) return kUserError;
+  bool usage_error = false;
+  auto prepared = driver::prepare_render(a.render, std::cerr, &usage_error);
+  if (!prepared) return usage_error ? kUsageError : kUserError;
   const driver::Renderer& renderer = *driver::find_renderer(a.render.renderer);
   auto frame = renderer.render(prepared->job, {a.render.gl, 0}, std::cerr);
   if (!frame) return kUserError;
