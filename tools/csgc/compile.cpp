@@ -102,6 +102,10 @@ int run_compile(const CompileArgs& a) {
     c->diags.print(std::cerr);
     return kUserError;
   }
+  if (std::string bad = c->module ? driver::unknown_scene_message(*c->module, a.scene) : ""; !bad.empty()) {
+    std::cerr << "csgc: error: " << bad << "\n";
+    return kUsageError;
+  }
   if (a.emit == "glsl") return emit_glsl(*c, a);
   if (a.emit == "ast" && !c->program) {  // .csgir and .vm files have no AST
     std::cerr << "csgc: --emit ast needs a .csg file; " << a.file << " is read straight into IR\n";
