@@ -6,3 +6,4 @@ target_include_directories(csg_runtime_headers INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 add_subdirectory(image)   # csg_image: PNG, EXR, compare
 add_subdirectory(render)  # camera, the CPU reference renderer, the OSMesa GLSL renderer
+add_subdirectory(mesh)    # csg_mesh, csg_mesh_io: meshes from a Field

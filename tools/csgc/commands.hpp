@@ -15,5 +15,6 @@ Runner add_compile_command(CLI::App& app);
 Runner add_eval_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
+Runner add_mesh_command(CLI::App& app);
 
 }  // namespace csg::cli

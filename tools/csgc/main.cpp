@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   Runner eval = add_eval_command(app);
   Runner render = add_render_command(app);
   Runner bench = add_bench_command(app);
+  Runner mesh = add_mesh_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
       if (name == "eval") return eval();
       if (name == "render") return render();
       if (name == "bench") return bench();
+      if (name == "mesh") return mesh();
     }
     std::cerr << "csgc: error: no subcommand\n";
     return kUsageError;

@@ -1,0 +1,378 @@
+#include "runtime/mesh/mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "runtime/mesh/qef.hpp"
+
+namespace csg::mesh {
+namespace {
+
+using Key = std::uint64_t;
+using Vec = std::array<double, 3>;
+using Ix = std::array<std::uint32_t, 3>;
+
+Key key_of(std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+  return Key(i) | Key(j) << 16 | Key(k) << 32;
+}
+Ix ix_of(Key key) {
+  return {std::uint32_t(key & 0xffff), std::uint32_t(key >> 16 & 0xffff), std::uint32_t(key >> 32 & 0xffff)};
+}
+
+// A Field per thread; work is split into contiguous chunks.
+class Workers {
+ public:
+  Workers(render::Field& field, unsigned threads) {
+    fields_.push_back(&field);
+    for (unsigned t = 1; t < std::max(1u, threads); ++t) {
+      owned_.push_back(field.clone());
+      fields_.push_back(owned_.back().get());
+    }
+  }
+  void run(std::size_t n, const std::function<void(render::Field&, std::size_t, std::size_t)>& fn) {
+    const std::size_t parts = std::min<std::size_t>(fields_.size(), (n + 1023) / 1024);
+    if (parts <= 1) {
+      if (n > 0) fn(*fields_[0], 0, n);
+      return;
+    }
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> errors(parts);
+    for (std::size_t p = 0; p < parts; ++p)
+      pool.emplace_back([&, p] {
+        try {
+          fn(*fields_[p], n * p / parts, n * (p + 1) / parts);
+        } catch (...) {
+          errors[p] = std::current_exception();
+        }
+      });
+    for (auto& t : pool) t.join();
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
+ private:
+  std::vector<render::Field*> fields_;
+  std::vector<std::unique_ptr<render::Field>> owned_;
+};
+
+// The leaf grid: corner i on axis a lies at lo + i * step, the last at hi
+// exactly, so the boxes of every level nest.
+struct Grid {
+  render::Region region;
+  std::uint32_t n;  // cells per axis
+  double coord(std::size_t a, std::uint32_t i) const {
+    if (i >= n) return region.hi[a];
+    return region.lo[a] + (region.hi[a] - region.lo[a]) * (double(i) / double(n));
+  }
+  bool on_boundary(const Ix& c) const {
+    for (std::size_t a = 0; a < 3; ++a)
+      if (c[a] == 0 || c[a] >= n) return true;
+    return false;
+  }
+};
+
+void eval_points(Workers& w, const std::vector<Vec>& pts, std::vector<double>& out) {
+  out.assign(pts.size(), 0);
+  w.run(pts.size(), [&](render::Field& f, std::size_t b, std::size_t e) {
+    std::vector<double> x, y, z;
+    for (std::size_t i = b; i < e; ++i) {
+      x.push_back(pts[i][0]);
+      y.push_back(pts[i][1]);
+      z.push_back(pts[i][2]);
+    }
+    f.points({x, y, z}, std::span<double>(out).subspan(b, e - b));
+  });
+}
+
+bool inside(double v) { return v < 0; }  // NaN: outside
+
+// Octree culling: the leaf cells (as keys, sorted) whose enclosure may
+// contain 0. Cells touching the region's boundary are never culled as full:
+// their boundary corners count as outside.
+std::vector<Key> surface_leaves(Workers& w, const Grid& g, int depth, MeshStats& st) {
+  std::vector<Ix> level{{0, 0, 0}};
+  for (int l = 0; l <= depth; ++l) {
+    const std::uint32_t span = 1u << (depth - l);
+    std::vector<ia::Interval<double>> enc(level.size());
+    w.run(level.size(), [&](render::Field& f, std::size_t b, std::size_t e) {
+      std::vector<ia::Interval<double>> x, y, z;
+      for (std::size_t i = b; i < e; ++i) {
+        const Ix& c = level[i];
+        x.push_back({g.coord(0, c[0] * span), g.coord(0, (c[0] + 1) * span)});
+        y.push_back({g.coord(1, c[1] * span), g.coord(1, (c[1] + 1) * span)});
+        z.push_back({g.coord(2, c[2] * span), g.coord(2, (c[2] + 1) * span)});
+      }
+      f.boxes({x, y, z}, std::span<ia::Interval<double>>(enc).subspan(b, e - b));
+    });
+    st.cells_evaluated += static_cast<long long>(level.size());
+    std::vector<Ix> next;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      const Ix& c = level[i];
+      const ia::Interval<double> r = enc[i];
+      const bool empty = r.lo > 0 || (r.lo == ia::Interval<double>::inf() && r.hi == -ia::Interval<double>::inf());
+      const bool touches = c[0] == 0 || c[1] == 0 || c[2] == 0 || (c[0] + 1) * span >= g.n ||
+                           (c[1] + 1) * span >= g.n || (c[2] + 1) * span >= g.n;
+      const bool full = r.lo <= r.hi && r.hi < 0 && !touches;
+      if (empty || full) {
+        ++st.cells_culled;
+        continue;
+      }
+      if (l == depth) {
+        next.push_back(c);
+        continue;
+      }
+      for (std::uint32_t d = 0; d < 8; ++d)
+        next.push_back({2 * c[0] + (d & 1), 2 * c[1] + (d >> 1 & 1), 2 * c[2] + (d >> 2 & 1)});
+    }
+    level = std::move(next);
+  }
+  std::vector<Key> keys;
+  keys.reserve(level.size());
+  for (const Ix& c : level) keys.push_back(key_of(c[0], c[1], c[2]));
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+std::ptrdiff_t find(const std::vector<Key>& sorted, Key k) {
+  auto it = std::lower_bound(sorted.begin(), sorted.end(), k);
+  return it != sorted.end() && *it == k ? it - sorted.begin() : -1;
+}
+
+Vec corner_point(const Grid& g, const Ix& c) { return {g.coord(0, c[0]), g.coord(1, c[1]), g.coord(2, c[2])}; }
+
+// The sign-changing edges of the leaves and where they cross the surface.
+struct Crossings {
+  std::vector<Key> edges;  // corner key * 3 + axis, sorted
+  std::vector<Plane> planes;
+};
+
+const std::size_t kCellEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+
+Ix corner_of(const Ix& cell, std::size_t d) {
+  return {cell[0] + std::uint32_t(d & 1), cell[1] + std::uint32_t(d >> 1 & 1), cell[2] + std::uint32_t(d >> 2 & 1)};
+}
+std::size_t axis_of_edge(std::size_t e) { return e / 4; }
+
+class CornerSigns {
+ public:
+  CornerSigns(Workers& w, const Grid& g, const std::vector<Key>& leaves) : g_(g) {
+    for (Key leaf : leaves)
+      for (std::size_t d = 0; d < 8; ++d) {
+        const Ix c = corner_of(ix_of(leaf), d);
+        keys_.push_back(key_of(c[0], c[1], c[2]));
+      }
+    std::sort(keys_.begin(), keys_.end());
+    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    std::vector<Vec> pts;
+    pts.reserve(keys_.size());
+    for (Key k : keys_) pts.push_back(corner_point(g, ix_of(k)));
+    eval_points(w, pts, values_);
+  }
+  double value(Key k) const { return values_[static_cast<std::size_t>(find(keys_, k))]; }
+  // Boundary corners count as outside: the clipped surface gets a cap.
+  bool in(Key k) const { return !g_.on_boundary(ix_of(k)) && inside(value(k)); }
+
+ private:
+  const Grid& g_;
+  std::vector<Key> keys_;
+  std::vector<double> values_;
+};
+
+Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leaves, const CornerSigns& signs) {
+  Crossings x;
+  for (Key leaf : leaves) {
+    const Ix cell = ix_of(leaf);
+    for (std::size_t e = 0; e < 12; ++e) {
+      const Ix a = corner_of(cell, kCellEdges[e][0]), b = corner_of(cell, kCellEdges[e][1]);
+      const Key ka = key_of(a[0], a[1], a[2]), kb = key_of(b[0], b[1], b[2]);
+      if (signs.in(ka) != signs.in(kb)) x.edges.push_back(ka * 3 + Key(axis_of_edge(e)));
+    }
+  }
+  std::sort(x.edges.begin(), x.edges.end());
+  x.edges.erase(std::unique(x.edges.begin(), x.edges.end()), x.edges.end());
+  const std::size_t n = x.edges.size();
+  // Bisection on [0, 1] along each edge, batched: t_in is on the inside end.
+  std::vector<double> t_in(n), t_out(n);
+  std::vector<Vec> p0(n), p1(n);
+  std::vector<char> capped(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t axis = std::size_t(x.edges[i] % 3);
+    const Ix a = ix_of(x.edges[i] / 3);
+    Ix b = a;
+    ++b[axis];
+    p0[i] = corner_point(g, a);
+    p1[i] = corner_point(g, b);
+    const bool a_in = signs.in(key_of(a[0], a[1], a[2]));
+    t_in[i] = a_in ? 0 : 1;
+    t_out[i] = 1 - t_in[i];
+    // Inside the field but on the boundary: the cap lies on the boundary.
+    const Ix& out = a_in ? b : a;
+    capped[i] = g.on_boundary(out) && inside(signs.value(key_of(out[0], out[1], out[2])));
+  }
+  auto at = [&](std::size_t i, double t) {
+    Vec p;
+    for (std::size_t k = 0; k < 3; ++k) p[k] = p0[i][k] + (p1[i][k] - p0[i][k]) * t;
+    return p;
+  };
+  std::vector<Vec> mid(n);
+  std::vector<double> v;
+  for (int it = 0; it < 10; ++it) {
+    for (std::size_t i = 0; i < n; ++i) mid[i] = at(i, 0.5 * (t_in[i] + t_out[i]));
+    eval_points(w, mid, v);
+    for (std::size_t i = 0; i < n; ++i) (inside(v[i]) ? t_in[i] : t_out[i]) = 0.5 * (t_in[i] + t_out[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) mid[i] = capped[i] ? at(i, t_out[i] < 0.5 ? 0.0 : 1.0) : at(i, 0.5 * (t_in[i] + t_out[i]));
+  std::vector<render::FieldGradient<double>> grads(n);
+  w.run(n, [&](render::Field& f, std::size_t b, std::size_t e) {
+    std::vector<double> px, py, pz;
+    for (std::size_t i = b; i < e; ++i) {
+      px.push_back(mid[i][0]);
+      py.push_back(mid[i][1]);
+      pz.push_back(mid[i][2]);
+    }
+    f.gradients({px, py, pz}, std::span<render::FieldGradient<double>>(grads).subspan(b, e - b));
+  });
+  x.planes.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec nrm{grads[i].dx, grads[i].dy, grads[i].dz};
+    if (capped[i]) {  // the boundary's outward normal
+      const std::size_t axis = std::size_t(x.edges[i] % 3);
+      nrm = {0, 0, 0};
+      nrm[axis] = t_out[i] < 0.5 ? -1 : 1;
+    }
+    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    if (std::isfinite(len) && len > 0)
+      for (double& c : nrm) c /= len;
+    else
+      nrm = {0, 0, 0};
+    x.planes[i] = {mid[i], nrm};
+  }
+  return x;
+}
+
+}  // namespace
+
+Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOptions& options, MeshStats* stats) {
+  if (options.depth < 1 || options.depth > kMaxDepth) throw std::invalid_argument("mesh depth out of range");
+  for (std::size_t a = 0; a < 3; ++a)
+    if (!(region.hi[a] > region.lo[a]) || !std::isfinite(region.hi[a] - region.lo[a]))
+      throw std::invalid_argument("mesh region of zero size");
+  MeshStats st;
+  Workers w(field, options.threads);
+  const Grid g{region, 1u << options.depth};
+  const std::vector<Key> leaves = surface_leaves(w, g, options.depth, st);
+  st.leaf_cells = static_cast<long long>(leaves.size());
+  const CornerSigns signs(w, g, leaves);
+  const Crossings x = find_crossings(w, g, leaves, signs);
+
+  // A vertex per leaf with a sign change: the QEF point, clamped to its cell.
+  Mesh m;
+  std::vector<std::int64_t> vertex_of(leaves.size(), -1);
+  std::vector<Plane> planes;
+  for (std::size_t li = 0; li < leaves.size(); ++li) {
+    const Ix cell = ix_of(leaves[li]);
+    planes.clear();
+    for (std::size_t e = 0; e < 12; ++e) {
+      const Ix a = corner_of(cell, kCellEdges[e][0]);
+      const std::ptrdiff_t k = find(x.edges, key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)));
+      if (k >= 0) planes.push_back(x.planes[static_cast<std::size_t>(k)]);
+    }
+    if (planes.empty()) continue;
+    Vec p = solve_qef(planes);
+    for (std::size_t a = 0; a < 3; ++a) p[a] = std::clamp(p[a], g.coord(a, cell[a]), g.coord(a, cell[a] + 1));
+    vertex_of[li] = static_cast<std::int64_t>(m.vertices.size());
+    m.vertices.push_back(p);
+  }
+
+  // A quad per sign-changing edge, from the four leaves around it, facing
+  // from the inside end toward the outside end.
+  const int db[4] = {-1, 0, 0, -1}, dc[4] = {-1, -1, 0, 0};
+  for (Key ek : x.edges) {
+    const std::size_t a = std::size_t(ek % 3), b = (a + 1) % 3, c = (a + 2) % 3;
+    const Ix p = ix_of(ek / 3);
+    std::int64_t q[4];
+    bool ok = true;
+    for (std::size_t s = 0; s < 4 && ok; ++s) {
+      Ix cell = p;
+      if ((db[s] < 0 && cell[b] == 0) || (dc[s] < 0 && cell[c] == 0)) {
+        ok = false;
+        break;
+      }
+      cell[b] = std::uint32_t(std::int64_t(cell[b]) + db[s]);
+      cell[c] = std::uint32_t(std::int64_t(cell[c]) + dc[s]);
+      const std::ptrdiff_t li = find(leaves, key_of(cell[0], cell[1], cell[2]));
+      ok = li >= 0 && vertex_of[static_cast<std::size_t>(li)] >= 0;
+      if (ok) q[s] = vertex_of[static_cast<std::size_t>(li)];
+    }
+    if (!ok) {
+      ++st.open_edges;
+      continue;
+    }
+    if (!signs.in(key_of(p[0], p[1], p[2]))) {
+      std::swap(q[1], q[3]);
+    }
+    auto dist2 = [&](std::int64_t i, std::int64_t j) {
+      double d = 0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double t = m.vertices[std::size_t(i)][k] - m.vertices[std::size_t(j)][k];
+        d += t * t;
+      }
+      return d;
+    };
+    auto tri = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+      m.triangles.push_back({std::uint32_t(i), std::uint32_t(j), std::uint32_t(k)});
+    };
+    if (dist2(q[0], q[2]) <= dist2(q[1], q[3])) {
+      tri(q[0], q[1], q[2]);
+      tri(q[0], q[2], q[3]);
+    } else {
+      tri(q[1], q[2], q[3]);
+      tri(q[1], q[3], q[0]);
+    }
+  }
+
+  // Normals from the gradient at each vertex; materials at each triangle's centroid.
+  const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
+  std::vector<render::FieldGradient<double>> grads(nv);
+  w.run(nv, [&](render::Field& f, std::size_t b, std::size_t e) {
+    std::vector<double> px, py, pz;
+    for (std::size_t i = b; i < e; ++i) {
+      px.push_back(m.vertices[i][0]);
+      py.push_back(m.vertices[i][1]);
+      pz.push_back(m.vertices[i][2]);
+    }
+    f.gradients({px, py, pz}, std::span<render::FieldGradient<double>>(grads).subspan(b, e - b));
+  });
+  m.normals.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    Vec n{grads[i].dx, grads[i].dy, grads[i].dz};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    m.normals[i] = std::isfinite(len) && len > 0 ? Vec{n[0] / len, n[1] / len, n[2] / len} : Vec{0, 0, 0};
+  }
+  std::vector<double> mat(nt);
+  w.run(nt, [&](render::Field& f, std::size_t b, std::size_t e) {
+    std::vector<double> px, py, pz;
+    for (std::size_t i = b; i < e; ++i) {
+      Vec s{0, 0, 0};
+      for (std::uint32_t v : m.triangles[i])
+        for (std::size_t k = 0; k < 3; ++k) s[k] += m.vertices[v][k] / 3;
+      px.push_back(s[0]);
+      py.push_back(s[1]);
+      pz.push_back(s[2]);
+    }
+    f.materials({px, py, pz}, std::span<double>(mat).subspan(b, e - b));
+  });
+  m.materials.resize(nt);
+  for (std::size_t i = 0; i < nt; ++i) {
+    const double r = std::nearbyint(mat[i]);
+    m.materials[i] = r >= 0 && r < options.material_count ? int(r) : 0;
+  }
+  if (stats) *stats = st;
+  return m;
+}
+
+}  // namespace csg::mesh

@@ -1,0 +1,42 @@
+#pragma once
+// Meshes from a Field: an interval-culled octree over a region, then dual
+// contouring on the leaf cells that may hold the surface (docs/mesh.md).
+// Uses only the Field interface (boxes, points, gradients, materials).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "runtime/render/core/field.hpp"
+
+namespace csg::mesh {
+
+// The deepest octree: 2^12 cells per axis (cell and corner keys fit 64 bits).
+inline constexpr int kMaxDepth = 12;
+
+struct Mesh {
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::array<double, 3>> normals;  // unit, per vertex (zero where the gradient is not finite)
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
+  std::vector<int> materials;  // per triangle: an index into the scene's materials (0 where out of range)
+};
+
+struct MeshOptions {
+  int depth = 6;         // 2^depth leaf cells per axis, 1..kMaxDepth
+  unsigned threads = 1;  // Fields cloned per thread
+  int material_count = 1;
+};
+
+struct MeshStats {
+  long long cells_evaluated = 0;  // octree cells whose enclosure was computed
+  long long cells_culled = 0;     // of those, proven empty or full
+  long long leaf_cells = 0;       // leaves that may hold the surface
+  long long open_edges = 0;       // sign changes without four leaf cells (0 unless a point value contradicts its box)
+};
+
+// The surface f = 0 of `field` inside `region` (which must have positive
+// size on every axis). Grid corners on the region's boundary count as
+// outside, so a surface the region clips is closed by a cap one cell inside.
+Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOptions& options,
+                MeshStats* stats = nullptr);
+
+}  // namespace csg::mesh
