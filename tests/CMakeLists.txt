@@ -11,6 +11,7 @@ add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(glsl_ia)
 add_subdirectory(fuzz)
+add_subdirectory(mesh)
 
 # Every malformed input gets a located error in under a second of CPU time (3 s under
 # the sanitizers, which run several times slower), never an internal error.

@@ -269,23 +269,56 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   const CornerSigns signs(w, g, leaves);
   const Crossings x = find_crossings(w, g, leaves, signs);
 
-  // A vertex per leaf with a sign change: the QEF point, clamped to its cell.
+  // A vertex per surface patch of each leaf: a patch per group of inside
+  // corners joined by cube edges (so two sheets through one cell get two
+  // vertices and the mesh stays manifold). Its QEF point is clamped to the
+  // cell shrunk by a hair, so vertices of different cells never coincide.
   Mesh m;
-  std::vector<std::int64_t> vertex_of(leaves.size(), -1);
+  std::vector<std::int64_t> vertex_of(leaves.size() * 12, -1);  // per leaf and cell edge
   std::vector<Plane> planes;
   for (std::size_t li = 0; li < leaves.size(); ++li) {
     const Ix cell = ix_of(leaves[li]);
-    planes.clear();
+    bool in[8];
+    std::size_t group[8];
+    for (std::size_t d = 0; d < 8; ++d) {
+      const Ix c = corner_of(cell, d);
+      in[d] = signs.in(key_of(c[0], c[1], c[2]));
+      group[d] = d;
+    }
+    auto root = [&](std::size_t d) {
+      while (group[d] != d) d = group[d];
+      return d;
+    };
+    for (const auto& e : kCellEdges)
+      if (in[e[0]] && in[e[1]]) group[root(e[0])] = root(e[1]);
+    std::ptrdiff_t edge_index[12];
     for (std::size_t e = 0; e < 12; ++e) {
       const Ix a = corner_of(cell, kCellEdges[e][0]);
-      const std::ptrdiff_t k = find(x.edges, key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)));
-      if (k >= 0) planes.push_back(x.planes[static_cast<std::size_t>(k)]);
+      edge_index[e] = in[kCellEdges[e][0]] != in[kCellEdges[e][1]]
+                          ? find(x.edges, key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)))
+                          : -1;
     }
-    if (planes.empty()) continue;
-    Vec p = solve_qef(planes);
-    for (std::size_t a = 0; a < 3; ++a) p[a] = std::clamp(p[a], g.coord(a, cell[a]), g.coord(a, cell[a] + 1));
-    vertex_of[li] = static_cast<std::int64_t>(m.vertices.size());
-    m.vertices.push_back(p);
+    for (std::size_t r = 0; r < 8; ++r) {
+      if (!in[r] || root(r) != r) continue;
+      planes.clear();
+      for (std::size_t e = 0; e < 12; ++e) {
+        if (edge_index[e] < 0) continue;
+        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
+        if (root(inner) == r) planes.push_back(x.planes[static_cast<std::size_t>(edge_index[e])]);
+      }
+      if (planes.empty()) continue;
+      Vec p = solve_qef(planes);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double lo = g.coord(a, cell[a]), hi = g.coord(a, cell[a] + 1), hair = 1e-6 * (hi - lo);
+        p[a] = std::clamp(p[a], lo + hair, hi - hair);
+      }
+      for (std::size_t e = 0; e < 12; ++e) {
+        if (edge_index[e] < 0) continue;
+        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
+        if (root(inner) == r) vertex_of[li * 12 + e] = static_cast<std::int64_t>(m.vertices.size());
+      }
+      m.vertices.push_back(p);
+    }
   }
 
   // A quad per sign-changing edge, from the four leaves around it, facing
@@ -305,8 +338,12 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
       cell[b] = std::uint32_t(std::int64_t(cell[b]) + db[s]);
       cell[c] = std::uint32_t(std::int64_t(cell[c]) + dc[s]);
       const std::ptrdiff_t li = find(leaves, key_of(cell[0], cell[1], cell[2]));
-      ok = li >= 0 && vertex_of[static_cast<std::size_t>(li)] >= 0;
-      if (ok) q[s] = vertex_of[static_cast<std::size_t>(li)];
+      // The edge's place in that cell: its lower corner, along axis a.
+      const std::size_t d = (db[s] < 0 ? std::size_t(1) << b : 0) | (dc[s] < 0 ? std::size_t(1) << c : 0);
+      std::size_t local = 0;
+      while (kCellEdges[local][0] != d || axis_of_edge(local) != a) ++local;
+      ok = li >= 0 && vertex_of[static_cast<std::size_t>(li) * 12 + local] >= 0;
+      if (ok) q[s] = vertex_of[static_cast<std::size_t>(li) * 12 + local];
     }
     if (!ok) {
       ++st.open_edges;
