@@ -54,3 +54,7 @@ foreach(csg_cli_test sandbox_cli option_values docs)
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)
 endforeach()
+# csgc mesh: formats read back, exit codes (docs/mesh.md).
+add_test(NAME mesh_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.py
+                               $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(mesh_cli PROPERTIES LABELS cli)
