@@ -147,6 +147,7 @@ Vec corner_point(const Grid& g, const Ix& c) { return {g.coord(0, c[0]), g.coord
 // The sign-changing edges of the leaves and where they cross the surface.
 struct Crossings {
   std::vector<Key> edges;  // corner key * 3 + axis, sorted
+  std::vector<char> low_in;  // per edge: its lower corner is the inside one
   std::vector<Plane> planes;
 };
 
@@ -157,48 +158,74 @@ Ix corner_of(const Ix& cell, std::size_t d) {
 }
 std::size_t axis_of_edge(std::size_t e) { return e / 4; }
 
+// The field at the eight corners of every leaf, sampled once per distinct
+// corner (sorted (key, slot) pairs, no lookups afterwards).
 class CornerSigns {
  public:
-  CornerSigns(Workers& w, const Grid& g, const std::vector<Key>& leaves) : g_(g) {
-    for (Key leaf : leaves)
+  CornerSigns(Workers& w, const Grid& g, const std::vector<Key>& leaves) : values_(leaves.size() * 8), in_(leaves.size() * 8) {
+    std::vector<std::pair<Key, std::size_t>> slots;
+    slots.reserve(leaves.size() * 8);
+    for (std::size_t li = 0; li < leaves.size(); ++li)
       for (std::size_t d = 0; d < 8; ++d) {
-        const Ix c = corner_of(ix_of(leaf), d);
-        keys_.push_back(key_of(c[0], c[1], c[2]));
+        const Ix c = corner_of(ix_of(leaves[li]), d);
+        slots.push_back({key_of(c[0], c[1], c[2]), li * 8 + d});
       }
-    std::sort(keys_.begin(), keys_.end());
-    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    std::sort(slots.begin(), slots.end());
     std::vector<Vec> pts;
-    pts.reserve(keys_.size());
-    for (Key k : keys_) pts.push_back(corner_point(g, ix_of(k)));
-    eval_points(w, pts, values_);
+    for (std::size_t i = 0; i < slots.size(); ++i)
+      if (i == 0 || slots[i].first != slots[i - 1].first) pts.push_back(corner_point(g, ix_of(slots[i].first)));
+    std::vector<double> v;
+    eval_points(w, pts, v);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (i > 0 && slots[i].first != slots[i - 1].first) ++k;
+      values_[slots[i].second] = v[k];
+      // Boundary corners count as outside: the clipped surface gets a cap.
+      in_[slots[i].second] = !g.on_boundary(ix_of(slots[i].first)) && inside(v[k]);
+    }
   }
-  double value(Key k) const { return values_[static_cast<std::size_t>(find(keys_, k))]; }
-  // Boundary corners count as outside: the clipped surface gets a cap.
-  bool in(Key k) const { return !g_.on_boundary(ix_of(k)) && inside(value(k)); }
+  double value(std::size_t leaf, std::size_t d) const { return values_[leaf * 8 + d]; }
+  bool in(std::size_t leaf, std::size_t d) const { return in_[leaf * 8 + d] != 0; }
 
  private:
-  const Grid& g_;
-  std::vector<Key> keys_;
   std::vector<double> values_;
+  std::vector<char> in_;
 };
 
 Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leaves, const CornerSigns& signs) {
   Crossings x;
-  for (Key leaf : leaves) {
-    const Ix cell = ix_of(leaf);
+  struct Found {
+    Key edge;
+    bool low_in, capped;
+    bool operator<(const Found& o) const { return edge < o.edge; }
+  };
+  std::vector<Found> found;
+  for (std::size_t li = 0; li < leaves.size(); ++li) {
+    const Ix cell = ix_of(leaves[li]);
     for (std::size_t e = 0; e < 12; ++e) {
-      const Ix a = corner_of(cell, kCellEdges[e][0]), b = corner_of(cell, kCellEdges[e][1]);
-      const Key ka = key_of(a[0], a[1], a[2]), kb = key_of(b[0], b[1], b[2]);
-      if (signs.in(ka) != signs.in(kb)) x.edges.push_back(ka * 3 + Key(axis_of_edge(e)));
+      const std::size_t da = kCellEdges[e][0], db = kCellEdges[e][1];
+      if (signs.in(li, da) == signs.in(li, db)) continue;
+      const Ix a = corner_of(cell, da);
+      const bool low_in = signs.in(li, da);
+      // Inside the field but on the boundary: the cap lies on the boundary.
+      const std::size_t out = low_in ? db : da;
+      const bool capped = g.on_boundary(corner_of(cell, out)) && inside(signs.value(li, out));
+      found.push_back({key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)), low_in, capped});
     }
   }
-  std::sort(x.edges.begin(), x.edges.end());
-  x.edges.erase(std::unique(x.edges.begin(), x.edges.end()), x.edges.end());
+  std::sort(found.begin(), found.end());
+  std::vector<char> capped;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (i > 0 && found[i].edge == found[i - 1].edge) continue;
+    x.edges.push_back(found[i].edge);
+    x.low_in.push_back(found[i].low_in);
+    capped.push_back(found[i].capped);
+  }
+  found = {};
   const std::size_t n = x.edges.size();
   // Bisection on [0, 1] along each edge, batched: t_in is on the inside end.
   std::vector<double> t_in(n), t_out(n);
   std::vector<Vec> p0(n), p1(n);
-  std::vector<char> capped(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t axis = std::size_t(x.edges[i] % 3);
     const Ix a = ix_of(x.edges[i] / 3);
@@ -206,12 +233,8 @@ Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leav
     ++b[axis];
     p0[i] = corner_point(g, a);
     p1[i] = corner_point(g, b);
-    const bool a_in = signs.in(key_of(a[0], a[1], a[2]));
-    t_in[i] = a_in ? 0 : 1;
+    t_in[i] = x.low_in[i] ? 0 : 1;
     t_out[i] = 1 - t_in[i];
-    // Inside the field but on the boundary: the cap lies on the boundary.
-    const Ix& out = a_in ? b : a;
-    capped[i] = g.on_boundary(out) && inside(signs.value(key_of(out[0], out[1], out[2])));
   }
   auto at = [&](std::size_t i, double t) {
     Vec p;
@@ -281,8 +304,7 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
     bool in[8];
     std::size_t group[8];
     for (std::size_t d = 0; d < 8; ++d) {
-      const Ix c = corner_of(cell, d);
-      in[d] = signs.in(key_of(c[0], c[1], c[2]));
+      in[d] = signs.in(li, d);
       group[d] = d;
     }
     auto root = [&](std::size_t d) {
@@ -324,7 +346,8 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   // A quad per sign-changing edge, from the four leaves around it, facing
   // from the inside end toward the outside end.
   const int db[4] = {-1, 0, 0, -1}, dc[4] = {-1, -1, 0, 0};
-  for (Key ek : x.edges) {
+  for (std::size_t ei = 0; ei < x.edges.size(); ++ei) {
+    const Key ek = x.edges[ei];
     const std::size_t a = std::size_t(ek % 3), b = (a + 1) % 3, c = (a + 2) % 3;
     const Ix p = ix_of(ek / 3);
     std::int64_t q[4];
@@ -349,7 +372,7 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
       ++st.open_edges;
       continue;
     }
-    if (!signs.in(key_of(p[0], p[1], p[2]))) {
+    if (!x.low_in[ei]) {
       std::swap(q[1], q[3]);
     }
     auto dist2 = [&](std::int64_t i, std::int64_t j) {
