@@ -93,7 +93,8 @@ bool inside(double v) { return v < 0; }  // NaN: outside
 // Octree culling: the leaf cells (as keys, sorted) whose enclosure may
 // contain 0. Cells touching the region's boundary are never culled as full:
 // their boundary corners count as outside.
-std::vector<Key> surface_leaves(Workers& w, const Grid& g, int depth, MeshStats& st) {
+std::vector<Key> surface_leaves(Workers& w, const Grid& g, const MeshOptions& o, MeshStats& st) {
+  const int depth = o.depth;
   std::vector<Ix> level{{0, 0, 0}};
   for (int l = 0; l <= depth; ++l) {
     const std::uint32_t span = 1u << (depth - l);
@@ -129,6 +130,7 @@ std::vector<Key> surface_leaves(Workers& w, const Grid& g, int depth, MeshStats&
         next.push_back({2 * c[0] + (d & 1), 2 * c[1] + (d >> 1 & 1), 2 * c[2] + (d >> 2 & 1)});
     }
     level = std::move(next);
+    if (o.progress) o.progress(l, depth, st.cells_evaluated);
   }
   std::vector<Key> keys;
   keys.reserve(level.size());
@@ -287,10 +289,12 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   MeshStats st;
   Workers w(field, options.threads);
   const Grid g{region, 1u << options.depth};
-  const std::vector<Key> leaves = surface_leaves(w, g, options.depth, st);
+  const std::vector<Key> leaves = surface_leaves(w, g, options, st);
   st.leaf_cells = static_cast<long long>(leaves.size());
   const CornerSigns signs(w, g, leaves);
+  if (options.progress) options.progress(options.depth + 1, options.depth, st.cells_evaluated);
   const Crossings x = find_crossings(w, g, leaves, signs);
+  if (options.progress) options.progress(options.depth + 2, options.depth, st.cells_evaluated);
 
   // A vertex per surface patch of each leaf: a patch per group of inside
   // corners joined by cube edges (so two sheets through one cell get two

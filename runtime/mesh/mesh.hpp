@@ -4,6 +4,7 @@
 // Uses only the Field interface (boxes, points, gradients, materials).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "runtime/render/core/field.hpp"
@@ -24,6 +25,9 @@ struct MeshOptions {
   int depth = 6;         // 2^depth leaf cells per axis, 1..kMaxDepth
   unsigned threads = 1;  // Fields cloned per thread
   int material_count = 1;
+  // Called after each octree level (level, depth, cells so far) and once per
+  // later stage (level = depth + 1..3): for a progress line; may be empty.
+  std::function<void(int level, int depth, long long cells)> progress;
 };
 
 struct MeshStats {

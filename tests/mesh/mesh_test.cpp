@@ -216,6 +216,28 @@ TEST(Mesh, MaterialsFollowTheScene) {
   EXPECT_TRUE(gold) << "two materials expected on the cube minus sphere";
 }
 
+// Progress: each octree level once, in order, then the two later stages.
+TEST(Mesh, ReportsProgressPerLevelAndStage) {
+  auto c = driver::compile_text("mesh_test.csg", kSphere, {});
+  auto field = ir::interpreter_field(*c->module, *driver::select_scene(*c, "main"));
+  MeshOptions o;
+  o.depth = 4;
+  std::vector<int> levels;
+  long long last = 0;
+  bool monotone = true;
+  o.progress = [&](int level, int depth, long long cells) {
+    EXPECT_EQ(depth, 4);
+    monotone = monotone && cells >= last;
+    last = cells;
+    levels.push_back(level);
+  };
+  MeshStats st;
+  mesh_field(*field, render::Region{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}}, o, &st);
+  EXPECT_EQ(levels, (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, st.cells_evaluated);
+}
+
 TEST(Mesh, RejectsBadDepthAndEmptyRegion) {
   auto c = driver::compile_text("mesh_test.csg", kSphere, {});
   auto field = ir::interpreter_field(*c->module, *driver::select_scene(*c, "main"));

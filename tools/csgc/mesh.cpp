@@ -8,6 +8,8 @@
 #include <string>
 #include <thread>
 
+#include <unistd.h>
+
 #include "compiler/driver/render_setup.hpp"
 #include "compiler/eval/tape_field.hpp"
 #include "compiler/ir/interpreter_field.hpp"
@@ -69,11 +71,24 @@ int run_mesh(MeshArgs a) {
   options.depth = a.resolution > 0 ? depth_for(a.resolution) : a.depth > 0 ? a.depth : 7;
   options.threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   options.material_count = static_cast<int>(desc.materials.size());
+  // Progress on a terminal: one line, rewritten per octree level and stage.
+  const bool show_progress = !a.quiet && ::isatty(2);
+  if (show_progress)
+    options.progress = [t0 = std::chrono::steady_clock::now()](int level, int depth, long long cells) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << "\rmesh: ";
+      if (level <= depth)
+        std::cerr << "octree level " << level << "/" << depth << ", " << cells << " cells evaluated";
+      else
+        std::cerr << (level == depth + 1 ? "edge crossings" : "vertices and faces") << "                  ";
+      std::cerr << ", " << s << " s   " << std::flush;
+    };
   auto field = make_field(job);
   mesh::MeshStats stats;
   const auto start = std::chrono::steady_clock::now();
   const mesh::Mesh m = mesh::mesh_field(*field, region, options, &stats);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (show_progress) std::cerr << "\n";
   const std::string error = mesh::write_mesh(a.output, *format, m);
   if (!error.empty()) {
     std::cerr << "csgc: error: " << error << "\n";
