@@ -13,6 +13,7 @@ add_subdirectory(conformance)
 add_subdirectory(glsl_ia)
 add_subdirectory(kernels)  # generated C++ kernels against the interpreter
 add_subdirectory(fuzz)
+add_subdirectory(mesh)
 
 # Every malformed input gets a located error in under a second of CPU time (3 s under
 # the sanitizers, which run several times slower), never an internal error.
@@ -78,3 +79,7 @@ set_tests_properties(depfile PROPERTIES LABELS cli)
 add_test(NAME kernel_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernel_cli_test.py
                                  $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")
+# csgc mesh: formats read back, exit codes (docs/mesh.md).
+add_test(NAME mesh_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.py
+                               $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(mesh_cli PROPERTIES LABELS cli)

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   Runner render = add_render_command(app);
   Runner bench = add_bench_command(app);
   Runner build = add_build_command(app);
+  Runner mesh = add_mesh_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
       if (name == "render") return render();
       if (name == "bench") return bench();
       if (name == "build") return build();
+      if (name == "mesh") return mesh();
     }
     std::cerr << "csgc: error: no subcommand\n";
     return kUsageError;
