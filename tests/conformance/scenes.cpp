@@ -70,10 +70,13 @@ std::vector<ExampleScene> example_scenes() {
     std::ifstream in(source_path(f));
     std::string line;
     render::Effects fx;
+    std::string skip;  // "// render-skip: A B": scenes too costly to render here (checked otherwise)
     while (std::getline(in, line)) {
       std::smatch m;
       if (line.rfind("// render-flags:", 0) == 0) fx = parse_flags(line.substr(16));
-      if (std::regex_search(line, m, decl)) out.push_back({f, m[1], fx});
+      if (line.rfind("// render-skip:", 0) == 0) skip += " " + line.substr(15) + " ";
+      if (std::regex_search(line, m, decl) && skip.find(" " + m[1].str() + " ") == std::string::npos)
+        out.push_back({f, m[1], fx});
     }
   }
   return out;
