@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """csgc compile --emit cpp as scripts use it: -o OUT (with or without an
 extension) writes OUT.hpp and OUT.cpp, --prefix names the symbol, and bad
-input, unknown scenes and unwritable outputs exit 1 with a clear message
+input and unwritable outputs exit 1 (an unknown --scene exits 2) with a clear message
 and leave no file behind; usage mistakes exit 2.
 Usage: compile_cpp_test.py CSGC REPO_ROOT"""
 import os
@@ -65,7 +65,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(two, "w") as f:
         f.write("scene a = x;\nscene b = y;\n")
     rc, _, err = run(["compile", two, "--emit", "cpp", "-o", os.path.join(tmp, "two"), "--scene", "c"])
-    expect("unknown scene exits 1", rc == 1 and "'c'" in err and not os.path.exists(os.path.join(tmp, "two.cpp")),
+    expect("unknown scene is a usage error listing the scenes", rc == 2 and "a, b" in err and "'c'" in err and not os.path.exists(os.path.join(tmp, "two.cpp")),
            f"exit {rc} {err!r}")
     rc, _, err = run(["compile", two, "--emit", "cpp", "-o", os.path.join(tmp, "two"), "--scene", "b"])
     expect("--scene picks the scene", rc == 0 and "csg_kernel_b(void)" in open(os.path.join(tmp, "two.hpp")).read())

@@ -72,8 +72,8 @@ def build_tests(tmp):
     with open(bad, "w") as f:
         f.write("scene main = sphre(1);\n")
     check("build error in the file", ["build", bad, "-o", os.path.join(tmp, "k.so")], 1, env, "[unknown-name]")
-    check("build unknown scene", ["build", SPHERE, "--scene", "nope", "-o", os.path.join(tmp, "k.so")], 1, env,
-          "[unknown-scene]")
+    check("build unknown scene", ["build", SPHERE, "--scene", "nope", "-o", os.path.join(tmp, "k.so")], 2, env,
+          "no such scene (scenes: main)")
     check("build no compiler", ["build", SPHERE, "-o", os.path.join(tmp, "k.so")], 1,
           dict(env, CXX=os.path.join(tmp, "no such", "c++")), "no C++ compiler found: CXX='")
     check("build no c++ on PATH", ["build", SPHERE, "-o", os.path.join(tmp, "k.so")], 1,

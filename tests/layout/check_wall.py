@@ -5,8 +5,8 @@ never the reverse.
 - nothing under runtime/ includes a compiler (or tools/tests) header;
 - runtime/include (what generated kernels and embedding apps include)
   includes only the standard library, intrinsics and itself ("csg/...");
-- runtime/render and runtime/image include only runtime/ headers and
-  system libraries.
+- runtime/render and runtime/image include only runtime/ headers, system
+  libraries and the headers csg_embed_files generates from their own files.
 Usage: check_wall.py SOURCE_DIR. Prints every violation, exits 1 if any.
 """
 import pathlib
@@ -15,6 +15,9 @@ import sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCES = {".hpp", ".h", ".cpp", ".cc", ".c", ".inl"}
+# Headers generated into the build tree by csg_embed_files(... STANDALONE)
+# from the including folder's own files (runtime/render/gl/glsl/*.glsl).
+GENERATED = re.compile(r"^csg_[a-z0-9_]+_files_embedded\.hpp$")
 
 
 def violations(root: pathlib.Path):
@@ -35,7 +38,8 @@ def violations(root: pathlib.Path):
                 yield f"{where}: runtime/ must not depend on the compiler (or tools, tests)"
             elif in_headers and quote == '"' and not name.startswith("csg/"):
                 yield f"{where}: runtime/include depends on nothing but the standard library"
-            elif not in_headers and quote == '"' and not name.startswith(("runtime/", "csg/")):
+            elif not in_headers and quote == '"' and not name.startswith(("runtime/", "csg/")) \
+                    and not GENERATED.match(name):
                 yield f"{where}: runtime/render and runtime/image use only runtime/ headers"
 
 

@@ -43,6 +43,10 @@ int run_build(const BuildArgs& a) {
     c->diags.print(std::cerr);
     return kUserError;
   }
+  if (std::string bad = driver::unknown_scene_message(*c->module, a.scene); !bad.empty()) {
+    std::cerr << "csgc: error: " << bad << "\n";  // a usage error, as in every command
+    return kUsageError;
+  }
   const ir::Function* scene = driver::select_scene(*c, a.scene);
   if (!scene) {
     c->diags.print(std::cerr);

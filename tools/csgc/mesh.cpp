@@ -53,8 +53,9 @@ int run_mesh(MeshArgs a) {
     return kUsageError;
   }
   a.request.renderer = "reference";  // only the scene preparation is used
-  auto prepared = driver::prepare_render(a.request, std::cerr);
-  if (!prepared) return kUserError;
+  bool usage_error = false;  // an unknown --scene, as in render
+  auto prepared = driver::prepare_render(a.request, std::cerr, &usage_error);
+  if (!prepared) return usage_error ? kUsageError : kUserError;
   const driver::SceneJob& job = prepared->job;
   const render::SceneDesc desc = ir::describe_scene(*job.module, *job.scene);
   render::Region region{};
