@@ -83,3 +83,7 @@ set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")
 add_test(NAME mesh_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(mesh_cli PROPERTIES LABELS cli)
+# The cpu renderer's --eval: every evaluator gives the same image.
+add_test(NAME cpu_eval COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cpu_eval_test.py
+                               $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cpu_eval PROPERTIES LABELS cli)

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "compiler/backend/glsl/glsl_backend.hpp"
+#include "compiler/eval/tape_field.hpp"
 #include "compiler/ir/interpreter_field.hpp"
 #include "compiler/support/internal_error.hpp"
 #include "runtime/render/gl/gl_context.hpp"
@@ -73,24 +74,32 @@ std::optional<Frame> reference_frame(const SceneJob& sj, const RendererOptions& 
   return f;
 }
 
-std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& options, std::ostream&) {
+std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& options, std::ostream& err) {
   render::CpuOptions cpu;
   cpu.threads = options.threads;
   cpu.region_cull = options.cpu_region_cull;
-  // The interpreter's specialize is a clone (a cost, no pruning): off
-  // unless asked for.
+  std::unique_ptr<render::Field> field;
+  bool vm = false;
+  try {
+    field = cpu_field(sj, options.cpu_eval, &vm);
+  } catch (const std::runtime_error& e) {  // --eval vm where this CPU cannot run it
+    err << "csgc: error: " << e.what() << "\n";
+    return std::nullopt;
+  }
+  // Off unless asked for: the interpreter's specialize is a clone, and the
+  // VM's pruning did not pay at 256x256 on the paper scenes (performance.md).
   cpu.specialize = options.cpu_specialize.value_or(false);
   Frame f;
   render::CpuStats st;
-  f.image = render_with_cpu(sj, cpu, &st);
+  f.image = render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, cpu, &st);
   f.render_ms = st.seconds * 1000;
   f.capped_rays = st.capped_primary;
   char line[320];
   std::snprintf(line, sizeof line,
-                "cpu: %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
+                "cpu (%s): %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
                 "%lld specializations, %lld capped rays",
-                st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
-                static_cast<long long>(st.region_evals), static_cast<long long>(st.regions_culled),
+                vm ? "tape VM" : "interpreter", st.seconds, static_cast<long long>(st.rays),
+                static_cast<long long>(st.interval_evals), static_cast<long long>(st.region_evals), static_cast<long long>(st.regions_culled),
                 static_cast<long long>(st.specializations), static_cast<long long>(st.capped_rays));
   f.summary = line;
   return f;
@@ -138,12 +147,27 @@ image::Image render_with_reference(const SceneJob& sj, render::RenderStats* stat
   return render::render_reference(*field, ir::describe_scene(*sj.module, *sj.scene), sj, stats, threads);
 }
 
-image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& options, render::CpuStats* stats) {
+std::unique_ptr<render::Field> cpu_field(const SceneJob& sj, CpuEval eval, bool* is_vm) {
+  if (is_vm) *is_vm = false;
+  if (eval != CpuEval::Interp) {
+    try {
+      auto field = eval::tape_field(*sj.module, *sj.scene, sj.t, sj.params);
+      if (is_vm) *is_vm = true;
+      return field;
+    } catch (const std::runtime_error&) {  // this build's VM needs AVX2, which this CPU lacks
+      if (eval == CpuEval::Vm) throw;
+    }
+  }
+  return ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+}
+
+image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& options, render::CpuStats* stats,
+                             CpuEval eval) {
   if (!sj.module || !sj.scene) {
     if (stats) *stats = render::CpuStats{};
     return {};
   }
-  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+  const auto field = cpu_field(sj, eval);
   return render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
 }
 

@@ -5,6 +5,7 @@
 // GLSL program) and renders one frame. Adding a renderer (cpu, embree) is one
 // entry here.
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,13 @@
 
 namespace csg::driver {
 
+// The evaluator behind a CPU renderer's Field: the interval tape VM
+// (compiler/eval, with specialization that prunes), the interpreter, or
+// auto: the VM where this CPU runs it (it needs AVX2 in this build), else the
+// interpreter (csgc mesh uses auto). Compiled kernels are not wired here yet.
+enum class CpuEval { Auto, Vm, Interp };
+std::unique_ptr<render::Field> cpu_field(const SceneJob& sj, CpuEval eval, bool* is_vm = nullptr);
+
 struct RendererOptions {
   std::string gl = "auto";  // glsl: auto, osmesa or egl
   unsigned threads = 0;     // CPU renderers: 0 is one per core
@@ -26,7 +34,10 @@ struct RendererOptions {
   render::gl::GlSession* gl_session = nullptr;
   // cpu: the culling switches (runtime/render/cpu/render_cpu.hpp).
   bool cpu_region_cull = true;
-  std::optional<bool> cpu_specialize{};  // unset: the driver's choice for its Field (off for the interpreter's)
+  std::optional<bool> cpu_specialize{};  // unset: off (see cpu_frame)
+  // The interpreter by default: the renderer bisects in double, where the VM
+  // runs one box at a time and measured no faster (docs/performance.md).
+  CpuEval cpu_eval = CpuEval::Interp;
 };
 
 // One frame and its costs.
@@ -67,7 +78,9 @@ std::vector<std::string> renderer_names();
 // The adapters behind the entries, for tests that want a renderer's own stats.
 // An empty image when the job has no module or scene.
 image::Image render_with_reference(const SceneJob& job, render::RenderStats* stats = nullptr, unsigned threads = 0);
-image::Image render_with_cpu(const SceneJob& job, const render::CpuOptions& options, render::CpuStats* stats = nullptr);
+// options.specialize is used as given (the registry's cpu entry picks it per evaluator).
+image::Image render_with_cpu(const SceneJob& job, const render::CpuOptions& options, render::CpuStats* stats = nullptr,
+                             CpuEval eval = CpuEval::Auto);
 // Throws std::invalid_argument on a job without module or scene (and on
 // what render_glsl rejects), InternalError when the emitted program does not build.
 image::Image render_with_glsl(const SceneJob& job, render::GlRenderStats* stats = nullptr,

@@ -51,6 +51,7 @@ with tempfile.TemporaryDirectory() as tmp:
         "--runs": [["0"], ["abc"], ["101"]],
         "--threads": [["0"], ["abc"], ["-1"], ["1.5"], ["1025"]],
         "--specialize": [["maybe"]],
+        "--eval": [["kernel"], ["fast"]],
     }
     for flag in ["--shadows", "--no-outward-rounding", "--no-opt", "--dump-passes", "--gradient", "--material",
                  "--gradient-shading", "--stats", "--no-region-cull"]:
@@ -62,10 +63,10 @@ with tempfile.TemporaryDirectory() as tmp:
         "eval": ["--point", "--box", "--t", "--param", "--precision", "--sandbox", "--gradient", "--material"],
         "render": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                    "--transparency", "--backend", "--gl", "-o", "--sandbox", "--shadows", "--gradient-shading",
-                   "--stats", "--threads", "--specialize", "--no-region-cull"],
+                   "--stats", "--threads", "--specialize", "--eval", "--no-region-cull"],
         "bench": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                   "--transparency", "--backend", "--gl", "--eps-sweep", "--runs", "--sandbox", "--shadows",
-                  "--gradient-shading", "--threads", "--specialize", "--no-region-cull"],
+                  "--gradient-shading", "--threads", "--specialize", "--eval", "--no-region-cull"],
     }
     for command, tested in flags.items():
         for flag in tested:

@@ -11,8 +11,8 @@
 #include <unistd.h>
 
 #include "compiler/driver/render_setup.hpp"
-#include "compiler/eval/tape_field.hpp"
-#include "compiler/ir/interpreter_field.hpp"
+#include "compiler/driver/renderers.hpp"
+#include "compiler/ir/interpreter_field.hpp"  // describe_scene
 #include "runtime/mesh/mesh.hpp"
 #include "runtime/mesh/mesh_io.hpp"
 #include "tools/csgc/commands.hpp"
@@ -39,11 +39,7 @@ int depth_for(int resolution) {
 }
 
 std::unique_ptr<render::Field> make_field(const driver::SceneJob& job) {
-  try {
-    return eval::tape_field(*job.module, *job.scene, job.t, job.params);
-  } catch (const std::runtime_error&) {  // this CPU lacks the VM's AVX2
-    return ir::interpreter_field(*job.module, *job.scene, job.t, job.params);
-  }
+  return driver::cpu_field(job, driver::CpuEval::Auto);  // the tape VM where this CPU runs it
 }
 
 int run_mesh(MeshArgs a) {

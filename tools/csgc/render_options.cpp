@@ -48,8 +48,12 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
       ->check(CLI::Range(1u, 1024u));
   cmd.add_flag("--no-region-cull", a.no_region_cull, "cpu: bisect every ray over its whole span (no tile x depth culling)");
   cmd.add_option("--specialize", a.specialize,
-                 "cpu: specialize the field per region: on, off or auto (the evaluator's choice: off for the interpreter)")
+                 "cpu: specialize the field per region: on, off or auto (off: it did not pay at 256x256, docs/performance.md)")
       ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
+  cmd.add_option("--eval", a.eval,
+                 "cpu: the evaluator: interp (the interpreter), vm (the interval tape VM) or auto (vm where this "
+                 "CPU runs it)")
+      ->check(CLI::IsMember({"auto", "vm", "interp"}))->capture_default_str();
   add_sandbox_option(cmd, a.sandbox);
 }
 
@@ -59,6 +63,7 @@ driver::RendererOptions renderer_options(const RenderArgs& a) {
   o.threads = a.threads;
   o.cpu_region_cull = !a.no_region_cull;
   if (a.specialize != "auto") o.cpu_specialize = a.specialize == "on";
+  o.cpu_eval = a.eval == "vm" ? driver::CpuEval::Vm : a.eval == "auto" ? driver::CpuEval::Auto : driver::CpuEval::Interp;
   return o;
 }
 
