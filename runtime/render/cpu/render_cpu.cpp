@@ -1,15 +1,14 @@
 #include "runtime/render/cpu/render_cpu.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "runtime/render/core/ray_clip.hpp"
 #include "runtime/render/core/surface_shading.hpp"
+#include "runtime/render/core/work_threads.hpp"
 #include "runtime/render/cpu/packet_caster.hpp"
 #include "runtime/render/cpu/tile_caster.hpp"
 
@@ -137,24 +136,13 @@ image::Image render_cpu(const Field& field, const SceneDesc& scene, const Render
   const int tiles = s.tiles_x * s.tiles_y;
 
   image::Image img(job.width, job.height);
-  unsigned threads = options.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : options.threads;
-  threads = std::min(threads, static_cast<unsigned>(tiles));
-  // Tiles are handed out in order; each pixel depends only on its own
-  // tile, so the image is the same for any thread count.
-  std::atomic<int> next{0};
-  std::vector<CpuStats> parts(threads);
-  auto work = [&](unsigned id) {
-    Worker worker(s);
-    for (int k = next++; k < tiles; k = next++) worker.tile(k % s.tiles_x, k / s.tiles_x, img);
-    parts[id] = worker.stats;
-  };
-  std::vector<std::thread> pool;
-  for (unsigned id = 1; id < threads; ++id) pool.emplace_back(work, id);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  // Each pixel depends only on its own tile: the same image for any thread count.
+  const auto workers = run_on_threads<Worker>(
+      tiles, options.threads, [&](Worker& w, int k) { w.tile(k % s.tiles_x, k / s.tiles_x, img); }, s);
 
   if (stats) {
-    for (const CpuStats& p : parts) add(*stats, p);
+    for (const auto& w : workers)
+      if (w) add(*stats, w->stats);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;

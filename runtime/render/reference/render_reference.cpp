@@ -1,16 +1,15 @@
 #include "runtime/render/reference/render_reference.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <cmath>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "runtime/render/reference/ray_cast.hpp"
 #include "runtime/render/core/surface_shading.hpp"
+#include "runtime/render/core/work_threads.hpp"
 
 namespace csg::render {
 
@@ -96,23 +95,18 @@ image::Image render_reference(const Field& field, const SceneDesc& scene, const 
   s.setup = shading_setup(scene, job);
 
   image::Image img(job.width, job.height);
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, static_cast<unsigned>(job.height));
-  std::atomic<int> next_row{0};
-  std::vector<RenderStats> parts(threads);
-  auto work = [&](unsigned id) {
-    Tracer tracer(s);
-    for (int j = next_row++; j < job.height; j = next_row++)
-      for (int i = 0; i < job.width; ++i) tracer.pixel(primary_ray(s.setup.frame, job.width, job.height, i, j), img, img.index(i, j));
-    parts[id] = tracer.stats;
-  };
-  std::vector<std::thread> pool;
-  for (unsigned id = 1; id < threads; ++id) pool.emplace_back(work, id);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  // Rows are the items.
+  const auto tracers = run_on_threads<Tracer>(
+      job.height, threads,
+      [&](Tracer& tracer, int j) {
+        for (int i = 0; i < job.width; ++i)
+          tracer.pixel(primary_ray(s.setup.frame, job.width, job.height, i, j), img, img.index(i, j));
+      },
+      s);
 
   if (stats) {
-    for (const RenderStats& p : parts) add(*stats, p);
+    for (const auto& t : tracers)
+      if (t) add(*stats, t->stats);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;
