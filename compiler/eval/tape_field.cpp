@@ -7,18 +7,8 @@
 #include "compiler/ir/interpreter.hpp"
 
 namespace csg::eval {
-namespace {
 
-template <class T> void check_sizes(const render::PointBatch<T>& p, std::size_t out) {
-  if (p.y.size() != p.x.size() || p.z.size() != p.x.size() || out != p.x.size())
-    throw std::invalid_argument("Field: point batch spans of different lengths");
-}
-template <class T> void check_sizes(const render::BoxBatch<T>& b, std::size_t out) {
-  if (b.y.size() != b.x.size() || b.z.size() != b.x.size() || out != b.x.size())
-    throw std::invalid_argument("Field: box batch spans of different lengths");
-}
-
-}  // namespace
+using render::check_sizes;
 
 TapeField::TapeField(std::shared_ptr<const Scene> scene, std::shared_ptr<const Scene> base,
                      std::vector<double> defaults)

@@ -10,14 +10,7 @@
 namespace csg::ir {
 namespace {
 
-template <class T> void check_sizes(const render::PointBatch<T>& p, std::size_t out) {
-  if (p.y.size() != p.x.size() || p.z.size() != p.x.size() || out != p.x.size())
-    throw std::invalid_argument("Field: point batch spans of different lengths");
-}
-template <class T> void check_sizes(const render::BoxBatch<T>& b, std::size_t out) {
-  if (b.y.size() != b.x.size() || b.z.size() != b.x.size() || out != b.x.size())
-    throw std::invalid_argument("Field: box batch spans of different lengths");
-}
+using render::check_sizes;
 
 class InterpreterField final : public render::Field {
  public:

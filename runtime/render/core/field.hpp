@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <stdexcept>
 
 #include "csg/interval.hpp"
 
@@ -23,6 +24,17 @@ template <class T> struct BoxBatch {
   std::span<const ia::Interval<T>> x, y, z;  // equal lengths
   std::size_t size() const { return x.size(); }
 };
+
+// What every Field implementation checks first: the batch's spans and the
+// output have one length (std::invalid_argument otherwise).
+template <class T> void check_sizes(const PointBatch<T>& p, std::size_t out) {
+  if (p.y.size() != p.x.size() || p.z.size() != p.x.size() || out != p.x.size())
+    throw std::invalid_argument("Field: point batch spans of different lengths");
+}
+template <class T> void check_sizes(const BoxBatch<T>& b, std::size_t out) {
+  if (b.y.size() != b.x.size() || b.z.size() != b.x.size() || out != b.x.size())
+    throw std::invalid_argument("Field: box batch spans of different lengths");
+}
 
 template <class T> struct FieldGradient {
   T value, dx, dy, dz;

@@ -9,15 +9,6 @@ namespace {
 
 constexpr std::size_t kLanes = CSG_KERNEL_LANES;
 
-template <class T> void check_sizes(const PointBatch<T>& p, std::size_t out) {
-  if (p.y.size() != p.x.size() || p.z.size() != p.x.size() || out != p.x.size())
-    throw std::invalid_argument("Field: point batch spans of different lengths");
-}
-template <class T> void check_sizes(const BoxBatch<T>& b, std::size_t out) {
-  if (b.y.size() != b.x.size() || b.z.size() != b.x.size() || out != b.x.size())
-    throw std::invalid_argument("Field: box batch spans of different lengths");
-}
-
 // One chunk of up to 8 boxes as the box8 calls want them; a short chunk is
 // padded with its first box (lanes are independent).
 template <class T> struct Box8 {
