@@ -12,16 +12,17 @@ add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(glsl_ia)
 add_subdirectory(kernels)  # generated C++ kernels against the interpreter
+# A CPU-time ceiling per malformed or replayed input: a guard against hangs and
+# superlinear blowups, not a speed test, so it leaves room for a CI machine
+# twice as slow as a desk and for the sanitizers (five to ten times slower).
+if(CSG_SANITIZE)
+  set(csg_malformed_limit 10.0)
+else()
+  set(csg_malformed_limit 2.0)
+endif()
 add_subdirectory(fuzz)
 add_subdirectory(mesh)
 
-# Every malformed input gets a located error in under a second of CPU time (3 s under
-# the sanitizers, which run several times slower), never an internal error.
-if(CSG_SANITIZE)
-  set(csg_malformed_limit 3.0)
-else()
-  set(csg_malformed_limit 1.0)
-endif()
 add_test(NAME malformed_catalogue
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run_catalogue.py
                  $<TARGET_FILE:csgc> ${CMAKE_CURRENT_SOURCE_DIR}/malformed ${csg_malformed_limit})

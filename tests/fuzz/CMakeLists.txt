@@ -12,6 +12,9 @@ find_program(CSG_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 target_compile_definitions(fuzz_compile_replay PRIVATE CSG_FUZZ_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}")
 add_executable(fuzz_vm_replay fuzz_vm.cpp fuzz_replay_main.cpp)
 target_link_libraries(fuzz_vm_replay PRIVATE csg_driver csg_defaults)
+foreach(t fuzz_parser_replay fuzz_compile_replay fuzz_vm_replay)
+  target_compile_definitions(${t} PRIVATE CSG_REPLAY_CPU_LIMIT_S=${csg_malformed_limit})
+endforeach()
 
 if(CSG_BUILD_TESTS)
   file(GLOB_RECURSE csg_fuzz_inputs CONFIGURE_DEPENDS

@@ -1,7 +1,8 @@
 // Runs the fuzz entry point over the files named on the command line (the
 // corpus, tests/malformed), so any compiler can replay them without libFuzzer.
-// Each input gets a second of CPU time (not wall time: a loaded machine must
-// not fail it).
+// Each input gets CSG_REPLAY_CPU_LIMIT_S seconds of CPU time (tests/CMakeLists.txt
+// sets it, larger under the sanitizers; CPU, not wall time: a loaded machine
+// must not fail it).
 #include <cstdint>
 #include <ctime>
 #include <exception>
@@ -13,6 +14,10 @@
 #include "compiler/support/internal_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+#ifndef CSG_REPLAY_CPU_LIMIT_S
+#define CSG_REPLAY_CPU_LIMIT_S 2.0
+#endif
 
 int main(int argc, char** argv) {
   int failures = 0;
@@ -39,8 +44,8 @@ int main(int argc, char** argv) {
       continue;
     }
     const double secs = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-    if (secs > 1.0) {
-      std::cerr << argv[i] << ": too slow (" << secs << " s of CPU time)\n";
+    if (secs > CSG_REPLAY_CPU_LIMIT_S) {
+      std::cerr << argv[i] << ": too slow (" << secs << " s of CPU time, limit " << CSG_REPLAY_CPU_LIMIT_S << " s)\n";
       ++failures;
     }
   }

@@ -2,8 +2,8 @@
 """Runs `csgc check` on every file of tests/malformed/MANIFEST.tsv.
 
 Each must: exit 1, print `FILE:LINE:COL: error: ... [kind]` for every kind
-the manifest names, never print "internal error", and use under a second
-of CPU time (user + system of the child, so a loaded machine, where wall
+the manifest names, never print "internal error", and stay under a
+CPU-time ceiling (2 s by default; tests/CMakeLists.txt says why) (user + system of the child, so a loaded machine, where wall
 time stretches, does not fail it; a hang is caught by a 60 s wall limit).
 Usage: run_catalogue.py CSGC MALFORMED_DIR [LIMIT_SECONDS] [--min-rows N]
 (the committed catalogue must hold at least 40 inputs; --min-rows changes that)
@@ -31,7 +31,7 @@ def main():
         k = args.index("--min-rows")
         min_rows = int(args[k + 1])
         del args[k:k + 2]
-    LIMIT_S = float(args[0]) if args else 1.0
+    LIMIT_S = float(args[0]) if args else 2.0
     rows = []
     for line in (root / "MANIFEST.tsv").read_text().splitlines():
         if not line.strip() or line.startswith("#"):
