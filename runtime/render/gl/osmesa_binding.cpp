@@ -1,8 +1,5 @@
-// glcorearb.h (via gl_binding.hpp) before osmesa.h, whose gl.h lacks the
-// core-profile typedefs.
 #include "runtime/render/gl/gl_binding.hpp"
-
-#include <GL/osmesa.h>
+#include "runtime/render/gl/osmesa_library.hpp"
 
 #include <vector>
 
@@ -11,23 +8,23 @@ namespace {
 
 constexpr int kPbufferSize = 4;
 
-GlProc osmesa_proc(const char* name) { return OSMesaGetProcAddress(name); }
+GlProc osmesa_proc(const char* name) { return osmesa_library().GetProcAddress(name); }
 
 class OsmesaBinding final : public GlBinding {
  public:
-  OsmesaBinding() {
+  OsmesaBinding() : lib_(osmesa_library()) {
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                            OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
-    ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    ctx_ = lib_.CreateContextAttribs(attribs, nullptr);
     if (ctx_ == nullptr) throw GlError("OSMesa could not create a GL 4.5 core context");
     pbuffer_.assign(kPbufferSize * kPbufferSize * 4, 0);
     if (!bind()) {
-      OSMesaDestroyContext(ctx_);
+      lib_.DestroyContext(ctx_);
       throw GlError("OSMesaMakeCurrent failed");
     }
   }
-  ~OsmesaBinding() override { OSMesaDestroyContext(ctx_); }
+  ~OsmesaBinding() override { lib_.DestroyContext(ctx_); }
   OsmesaBinding(const OsmesaBinding&) = delete;
   OsmesaBinding& operator=(const OsmesaBinding&) = delete;
 
@@ -39,8 +36,9 @@ class OsmesaBinding final : public GlBinding {
   std::string route() const override { return "OSMesa"; }
 
  private:
-  bool bind() { return OSMesaMakeCurrent(ctx_, pbuffer_.data(), GL_UNSIGNED_BYTE, kPbufferSize, kPbufferSize); }
+  bool bind() { return lib_.MakeCurrent(ctx_, pbuffer_.data(), GL_UNSIGNED_BYTE, kPbufferSize, kPbufferSize); }
 
+  const OsmesaLibrary& lib_;
   OSMesaContext ctx_ = nullptr;
   std::vector<unsigned char> pbuffer_;  // OSMesaMakeCurrent needs a buffer
 };
