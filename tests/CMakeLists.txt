@@ -80,6 +80,10 @@ set_tests_properties(depfile PROPERTIES LABELS cli)
 add_test(NAME kernel_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernel_cli_test.py
                                  $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")
+# csgc build --header and the cache's size bound, with a stand-in compiler.
+add_test(NAME kernel_cache COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/kernel_cache_test.py
+                                   $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(kernel_cache PROPERTIES LABELS "cli;kernel")
 # csgc mesh: formats read back, exit codes (docs/mesh.md).
 add_test(NAME mesh_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})

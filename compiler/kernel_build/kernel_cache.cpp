@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -71,6 +72,23 @@ std::string hex(std::uint64_t v) {
 
 std::string unique_suffix() { return std::to_string(::getpid()) + "-" + std::to_string(std::rand()); }
 
+std::uintmax_t tree_size(const fs::path& dir) {
+  std::uintmax_t n = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec)) n += it->file_size(ec);
+  return n;
+}
+
+// Marks an entry used (pruning removes the least recently used first).
+void touch(const fs::path& entry) {
+  std::error_code ec;
+  fs::last_write_time(entry, fs::file_time_type::clock::now(), ec);
+}
+
+constexpr std::uintmax_t kDefaultCacheLimitKb = 256 * 1024;
+
 }  // namespace
 
 std::optional<OutputKind> output_kind(const std::string& path) {
@@ -114,13 +132,17 @@ CachedKernel build_cached(const KernelSource& src, OutputKind kind, const Toolch
   const std::string name = hex(key.h);
   const fs::path kernels = fs::path(cache_dir) / "kernels";
   const fs::path entry = kernels / name;
+  const std::uintmax_t limit = cache_limit_bytes();  // a bad value fails before any work
   const std::string out_name = std::string("kernel") + suffix(kind);
   std::error_code ec;
   // A hit: the entry is only ever created complete (renamed from a temporary
   // directory); its source must be ours, which rules out a hash collision.
   if (fs::is_regular_file(entry / out_name, ec) && read_file(entry / "kernel.cpp") == src.source &&
-      read_file(entry / src.header_name) == src.header)
-    return {(entry / out_name).string(), false};
+      read_file(entry / src.header_name) == src.header) {
+    touch(entry);
+    prune_cache(cache_dir, entry.string(), limit);
+    return {(entry / out_name).string(), (entry / src.header_name).string(), false};
+  }
 
   fs::create_directories(kernels, ec);
   if (ec) throw BuildError("cannot create the kernel cache " + kernels.string() + ": " + ec.message());
@@ -147,6 +169,7 @@ CachedKernel build_cached(const KernelSource& src, OutputKind kind, const Toolch
     const fs::path kept = logs / (name + "-" + unique_suffix());
     fs::rename(tmp, kept, ec);
     const fs::path where = ec ? log : kept / "build.log";
+    prune_cache(cache_dir, ec ? tmp.string() : kept.string(), limit);
     internal_error("the C++ compiler failed on the generated kernel: " + failed +
                    (rc < 0 ? " could not be started" : " exited with status " + std::to_string(rc)) +
                    "; its output is in " + where.string());
@@ -158,7 +181,56 @@ CachedKernel build_cached(const KernelSource& src, OutputKind kind, const Toolch
     if (!fs::is_regular_file(entry / out_name, ec))
       throw BuildError("cannot write the kernel cache entry " + entry.string());
   }
-  return {(entry / out_name).string(), true};
+  touch(entry);
+  prune_cache(cache_dir, entry.string(), limit);
+  return {(entry / out_name).string(), (entry / src.header_name).string(), true};
+}
+
+std::uintmax_t cache_limit_bytes() {
+  const char* v = std::getenv("CSGC_CACHE_MAX_KB");
+  if (v == nullptr || *v == '\0') return kDefaultCacheLimitKb * 1024;
+  std::uintmax_t kb = 0;
+  for (const char* p = v; *p; ++p) {
+    if (*p < '0' || *p > '9' || kb > (UINTMAX_MAX - 9) / 10 / 1024)
+      throw BuildError(std::string("CSGC_CACHE_MAX_KB='") + v + "': want a whole number of KiB");
+    kb = kb * 10 + static_cast<std::uintmax_t>(*p - '0');
+  }
+  return kb * 1024;
+}
+
+void prune_cache(const std::string& cache_dir, const std::string& keep, std::uintmax_t max_bytes) {
+  struct Item {
+    fs::file_time_type used;
+    fs::path path;
+    std::uintmax_t size;
+  };
+  std::vector<Item> items;
+  std::uintmax_t total = 0;
+  std::error_code ec;
+  const fs::path keep_path(keep);
+  for (const char* sub : {"kernels", "failed"}) {
+    for (auto it = fs::directory_iterator(fs::path(cache_dir) / sub, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec)) {
+      if (!it->is_directory(ec)) continue;
+      const fs::file_time_type used = it->last_write_time(ec);
+      // A temporary directory is another csgc's build in progress, unless it is old.
+      if (it->path().filename().string().find(".tmp-") != std::string::npos &&
+          fs::file_time_type::clock::now() - used < std::chrono::hours(1))
+        continue;
+      const std::uintmax_t size = tree_size(it->path());
+      total += size;
+      if (it->path() != keep_path) items.push_back({used, it->path(), size});
+    }
+    ec.clear();
+  }
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.used < b.used; });
+  for (const Item& item : items) {
+    if (total <= max_bytes) break;
+    // Another csgc may be reading it: removal then fails its copy, and a rerun rebuilds.
+    std::error_code rm;
+    fs::remove_all(item.path, rm);
+    if (!rm) total -= std::min(total, item.size);
+  }
 }
 
 void copy_atomically(const std::string& from, const std::string& to) {

@@ -2,6 +2,7 @@
 // Building generated kernel source into a .so, .o or .a through the system
 // compiler, cached under $XDG_CACHE_HOME/csgc (else ~/.cache/csgc) by a key
 // of the source, the compiler's identity, the flags and the runtime headers.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,9 +28,19 @@ std::vector<std::string> compile_flags(OutputKind kind, const std::string& inclu
 std::string default_cache_dir();
 
 struct CachedKernel {
-  std::string path;   // the built file inside the cache
-  bool compiled;      // false: found in the cache, the compiler did not run
+  std::string path;         // the built file inside the cache
+  std::string header_path;  // the generated header beside it
+  bool compiled;            // false: found in the cache, the compiler did not run
 };
+
+// The bound on the cache's size: $CSGC_CACHE_MAX_KB KiB, else 256 MiB.
+// BuildError when the variable is not a whole number.
+std::uintmax_t cache_limit_bytes();
+
+// Removes the least recently used entries of `cache_dir` (kernels/*, the
+// failed/* logs, temporary directories left by a killed csgc) until their
+// total size is at most `max_bytes`; `keep` (an entry) is never removed.
+void prune_cache(const std::string& cache_dir, const std::string& keep, std::uintmax_t max_bytes);
 
 // The built kernel for `src`, compiled only when the cache lacks it. A
 // compiler failure is an InternalError naming the log of its output.

@@ -16,6 +16,7 @@ struct BuildArgs {
   std::string scene;
   std::string prefix;
   std::string output;
+  std::string header;  // --header: also write the generated header there
   std::string sandbox;
 };
 
@@ -54,6 +55,7 @@ int run_build(const BuildArgs& a) {
   }
   try {
     const kbuild::CachedKernel k = kbuild::build_scene(*c->module, *scene, a.prefix, *kind);
+    if (!a.header.empty()) kbuild::copy_atomically(k.header_path, a.header);
     kbuild::copy_atomically(k.path, a.output);
   } catch (const kbuild::BuildError& e) {
     std::cerr << "csgc: error: " << e.what() << "\n";
@@ -71,6 +73,8 @@ Runner add_build_command(CLI::App& app) {
   cmd->add_option("--scene", a->scene, "The scene to build (default: main, else the only one)");
   cmd->add_option("--prefix", a->prefix, "Name the descriptor function csg_kernel_PREFIX (default: the scene name)");
   cmd->add_option("-o,--output", a->output, "The kernel to write: OUT.so, OUT.o or OUT.a")->required();
+  cmd->add_option("--header", a->header,
+                  "Also write the header declaring csg_kernel_PREFIX (C and C++) to this path");
   add_sandbox_option(*cmd, a->sandbox);
   return [a] { return run_build(*a); };
 }
