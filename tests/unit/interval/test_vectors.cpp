@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ia_test_support.hpp"
+#include "ia_vector_rows.hpp"
 
 #ifndef CSG_IA_VECTORS_DIR
 #error "CSG_IA_VECTORS_DIR must name the tests/data/ia-vectors directory"
@@ -27,44 +28,8 @@ namespace {
 namespace ia = csg::ia;
 using ia_test::str;
 
-struct Arg {
-  bool is_int = false;
-  long n = 0;
-  double lo = 0, hi = 0;
-  bool empty = false;
-};
-
-// A bound: a C99 hex float, or +-inf. False on anything else.
-bool parse_num(const std::string& s, double& v) {
-  if (s == "inf") return v = std::numeric_limits<double>::infinity(), true;
-  if (s == "-inf") return v = -std::numeric_limits<double>::infinity(), true;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end != s.c_str() && *end == '\0';
-}
-
-// `empty`, `i:N` or `lo,hi`; false on anything else (the ops we test take no
-// other encoding, so a false is a malformed row).
-bool parse_arg(const std::string& s, Arg& a) {
-  if (s == "empty") {
-    a.empty = true;
-    return true;
-  }
-  if (s.rfind("i:", 0) == 0) {
-    a.is_int = true;
-    char* end = nullptr;
-    a.n = std::strtol(s.c_str() + 2, &end, 10);
-    return s.size() > 2 && *end == '\0';
-  }
-  const auto comma = s.find(',');
-  if (comma == std::string::npos) return false;
-  return parse_num(s.substr(0, comma), a.lo) && parse_num(s.substr(comma + 1), a.hi) && a.lo <= a.hi;
-}
-
-template <class T> ia::Interval<T> to_interval(const Arg& a) {
-  if (a.empty) return ia::Interval<T>::empty();
-  return {static_cast<T>(a.lo), static_cast<T>(a.hi)};  // exact: the files say so
-}
+using ia_test::Arg;
+using ia_test::to_interval;
 
 template <class T> using I = ia::Interval<T>;
 template <class T> using Fn = std::function<I<T>(const std::vector<Arg>&)>;
@@ -120,17 +85,12 @@ template <class T> std::map<std::string, Count> run_file(const std::string& file
       EXPECT_EQ(line.rfind("op\tnin\tin1", 0), 0u) << "unexpected header: " << line;
       continue;
     }
-    std::vector<std::string> col;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, '\t');) col.push_back(c);
+    const std::vector<std::string> col = ia_test::columns(line);
     const auto it = col.empty() ? table.end() : table.find(col[0]);
     if (it == table.end()) continue;  // an op we do not implement
-    const int nin = col.size() >= 6 ? std::atoi(col[1].c_str()) : 0;
-    std::vector<Arg> args(static_cast<std::size_t>(nin >= 1 && nin <= 3 ? nin : 0));
+    std::vector<Arg> args;
     Arg out;
-    bool ok = col.size() >= 6 && nin >= 1 && nin <= 3 && parse_arg(col[5], out);
-    for (int i = 0; ok && i < nin; ++i) ok = parse_arg(col[static_cast<std::size_t>(2 + i)], args[static_cast<std::size_t>(i)]);
-    if (!ok) {
+    if (!ia_test::parse_row(col, args, out)) {
       ADD_FAILURE() << file << ": a row of " << col[0] << " that does not parse: " << line;
       continue;
     }
