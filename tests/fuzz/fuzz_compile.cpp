@@ -1,25 +1,33 @@
 // libFuzzer entry point for the whole compiler: the bytes are one source
-// file that goes through parsing, sema, lowering, the passes and the GLSL
-// backend. Bad input must end in diagnostics, never a crash, a hang or an
+// file that goes through parsing, sema, lowering, the passes, the GLSL
+// backend and the C++ backend (cpp_text_checks.hpp: what the generated
+// kernel's text must satisfy without a compiler). Bad input must end in diagnostics, never a crash, a hang or an
 // InternalError (a compiler bug). The pipeline verifies the IR before and
 // after every pass (verify_each); here the optimized module must also
 // verify, and print -> parse -> print as the same IR text. The replay build
 // also hands every fragment shader to glslangValidator
 // (CSG_FUZZ_GLSLANG_VALIDATOR): a process per shader would slow libFuzzer
 // from thousands of runs a second to tens, so the fuzzing build skips it and
-// scripts/test.sh replays the new finds instead.
+// scripts/test.sh replays the new finds instead. Likewise the C++ replay
+// (CSG_FUZZ_CXX) runs the system compiler on a bounded sample of the kernels
+// (cpp_syntax_check.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "compiler/backend/cpp/cpp_backend.hpp"
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/driver/driver.hpp"
 #include "compiler/driver/renderers.hpp"
 #include "compiler/ir/parser.hpp"
 #include "compiler/ir/printer.hpp"
 #include "compiler/ir/verifier.hpp"
+#include "cpp_text_checks.hpp"
+#ifdef CSG_FUZZ_CXX
+#include "cpp_syntax_check.hpp"
+#endif
 
 #ifdef CSG_FUZZ_GLSLANG_VALIDATOR
 #include <array>
@@ -71,6 +79,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_glsl(fragment);
 #endif
     out << fragment.size();
+    const csg::backend::cpp::CppSources cpp = csg::backend::cpp::emit_cpp(*c->module, scene, {}, "kernel.hpp");
+    csg_fuzz::check_cpp_text(cpp, csg::backend::cpp::kernel_symbol(scene, {}), "kernel.hpp");
+#ifdef CSG_FUZZ_CXX
+    csg_fuzz::maybe_syntax_check(scene, cpp);
+#endif
+    out << cpp.source.size();
   }
   return 0;
 }
