@@ -1,5 +1,5 @@
 // What `csgc compile FILE --emit cpp` costs in process, without the process
-// start (csgc links OSMesa and LLVM, whose loading dominates a short run):
+// start (csgc used to link OSMesa and LLVM, whose loading dominated a short run):
 // per file, the median over RUNS of the front end and passes
 // (driver::compile_file) and of the C++ emission (backend::cpp::emit_cpp),
 // as a markdown table. Usage: emit_cpp_times RUNS FILE.csg...
