@@ -33,8 +33,13 @@ if(CSG_BUILD_TESTS)
   set_tests_properties(fuzz_parser_replay fuzz_compile_replay PROPERTIES LABELS fuzz)
   # The kernels of the examples and the malformed catalogue through the system compiler (a sample).
   file(GLOB csg_malformed_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/malformed/*.csg)
-  add_test(NAME fuzz_compile_cpp_replay COMMAND fuzz_compile_cpp_replay ${csg_example_inputs} ${csg_malformed_inputs})
-  set_tests_properties(fuzz_compile_cpp_replay PROPERTIES LABELS "fuzz;kernel")
+  # Not under the sanitizers: the system compiler does the work here, and
+  # fuzz_compile_replay already runs the same inputs through the instrumented
+  # compiler (it would cost minutes of CI for nothing new).
+  if(NOT CSG_SANITIZE)
+    add_test(NAME fuzz_compile_cpp_replay COMMAND fuzz_compile_cpp_replay ${csg_example_inputs} ${csg_malformed_inputs})
+    set_tests_properties(fuzz_compile_cpp_replay PROPERTIES LABELS "fuzz;kernel")
+  endif()
   file(GLOB csg_fuzz_vm_inputs CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/vm/*
     ${PROJECT_SOURCE_DIR}/tests/malformed/vm/*.vm
