@@ -88,3 +88,8 @@ set_tests_properties(mesh_cli PROPERTIES LABELS cli)
 add_test(NAME cpu_eval COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cpu_eval_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cpu_eval PROPERTIES LABELS cli)
+# csgc view under an Xvfb the test starts: screenshots against csgc render, params, reload on save,
+# script errors (tools/viewer).
+add_test(NAME viewer COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.py
+                             $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg-imgcompare>)
+set_tests_properties(viewer PROPERTIES LABELS viewer TIMEOUT 600)

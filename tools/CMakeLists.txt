@@ -1,2 +1,3 @@
+add_subdirectory(viewer)
 add_subdirectory(csgc)
 add_subdirectory(imgcompare)

@@ -201,6 +201,15 @@ const std::vector<Renderer>& renderers() {
   return all;
 }
 
+void shade_by_gradient(image::Image& img) {
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i) {
+      if (!img.hit(i, j)) continue;
+      const std::size_t k = img.index(i, j);
+      for (std::size_t c = 0; c < 3; ++c) img.rgba[4 * k + c] = 0.5f + 0.5f * img.normal[3 * k + c];
+    }
+}
+
 const Renderer* find_renderer(const std::string& name) {
   for (const Renderer& r : renderers())
     if (name == r.name) return &r;

@@ -73,6 +73,9 @@ const std::vector<Renderer>& renderers();
 render::ShaderProgram glsl_program(const ir::Module& module, const ir::Function& scene,
                                    const backend::glsl::GlslOptions& options);
 const Renderer* find_renderer(const std::string& name);
+// The paper's gradient shading (`--gradient-shading`, the viewer's toggle):
+// each hit pixel's color is its normal mapped to 0..1.
+void shade_by_gradient(image::Image& img);
 std::vector<std::string> renderer_names();
 
 // The adapters behind the entries, for tests that want a renderer's own stats.

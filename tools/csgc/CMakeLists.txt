@@ -5,3 +5,5 @@ target_link_libraries(csgc PRIVATE csg_driver csg_ir_field csg_kernel_build csg_
 set_target_properties(csgc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_sources(csgc PRIVATE mesh.cpp)
 target_link_libraries(csgc PRIVATE csg_mesh_io csg_ir_field)
+target_sources(csgc PRIVATE view.cpp)
+target_link_libraries(csgc PRIVATE csg_viewer)

@@ -17,5 +17,6 @@ Runner add_render_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_build_command(CLI::App& app);
 Runner add_mesh_command(CLI::App& app);
+Runner add_view_command(CLI::App& app);
 
 }  // namespace csg::cli

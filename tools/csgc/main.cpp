@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   Runner bench = add_bench_command(app);
   Runner build = add_build_command(app);
   Runner mesh = add_mesh_command(app);
+  Runner view = add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       if (name == "bench") return bench();
       if (name == "build") return build();
       if (name == "mesh") return mesh();
+      if (name == "view") return view();
     }
     std::cerr << "csgc: error: no subcommand\n";
     return kUsageError;

@@ -22,16 +22,6 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// The paper's gradient shading: the normal, mapped to a color.
-void shade_by_gradient(image::Image& img) {
-  for (int j = 0; j < img.height; ++j)
-    for (int i = 0; i < img.width; ++i) {
-      std::size_t k = img.index(i, j);
-      if (!img.hit(i, j)) continue;
-      for (int c = 0; c < 3; ++c) img.rgba[4 * k + static_cast<std::size_t>(c)] = 0.5f + 0.5f * img.normal[3 * k + static_cast<std::size_t>(c)];
-    }
-}
-
 int run_render(const RenderCommandArgs& a) {
   if (!ends_with(a.output, ".png") && !ends_with(a.output, ".exr")) {
     std::cerr << "csgc: error: -o '" << a.output << "': the output must end in .png or .exr\n";
@@ -44,7 +34,7 @@ int run_render(const RenderCommandArgs& a) {
   auto frame = renderer.render(prepared->job, renderer_options(a.render), std::cerr);
   if (!frame) return kUserError;
   image::Image& img = frame->image;
-  if (a.render.gradient_shading) shade_by_gradient(img);
+  if (a.render.gradient_shading) driver::shade_by_gradient(img);
   image::WriteResult w = image::write_image(a.output, img);
   if (!w.ok()) {
     std::cerr << "csgc: error: " << w.error << "\n";

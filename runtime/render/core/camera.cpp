@@ -1,6 +1,7 @@
 #include "runtime/render/core/camera.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
@@ -142,6 +143,24 @@ std::optional<Camera> parse_camera(const std::string& text, const Camera& base, 
     return std::nullopt;
   }
   return c;
+}
+
+std::string format_camera(const Camera& c) {
+  const auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    // The shortest of %.15g..%.17g that reads back exactly.
+    for (int digits = 15; digits < 17; ++digits) {
+      char shorter[32];
+      std::snprintf(shorter, sizeof shorter, "%.*g", digits, v);
+      if (std::strtod(shorter, nullptr) == v) return std::string(shorter);
+    }
+    return std::string(buf);
+  };
+  const auto vec = [&](Vec3 v) { return num(v.x) + "," + num(v.y) + "," + num(v.z); };
+  std::string s = "eye=" + vec(c.eye) + ",at=" + vec(c.at) + ",up=" + vec(c.up);
+  s += c.ortho_width > 0 ? ",ortho=" + num(c.ortho_width) : ",fov=" + num(c.fov_deg);
+  return s;
 }
 
 }  // namespace csg::render

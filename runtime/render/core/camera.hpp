@@ -55,4 +55,9 @@ Camera default_camera(const double lo[3], const double hi[3], int width, int hei
 // (0, 180), an ortho width that is not finite and > 0, or both fov and ortho.
 std::optional<Camera> parse_camera(const std::string& text, const Camera& base, std::string& error);
 
+// The text parse_camera reads back to the same camera (every number in
+// shortest round-trip form): "eye=X,Y,Z,at=X,Y,Z,up=X,Y,Z,fov=DEG" or with
+// "ortho=WIDTH" in place of fov (the viewer's copy-camera).
+std::string format_camera(const Camera& c);
+
 }  // namespace csg::render

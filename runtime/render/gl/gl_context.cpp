@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "runtime/render/gl/gl_binding.hpp"
@@ -37,6 +38,7 @@ std::vector<Route> routes(GlApi api) {
       return {gpu_device, {make_egl_surfaceless_binding, false},
               {[] { return make_egl_device_binding(false); }, false}};
     case GlApi::Auto: return {gpu_device, osmesa};
+    case GlApi::Window: return {};  // adopted, never made here
   }
   return {};
 }
@@ -48,6 +50,7 @@ const char* gl_api_name(GlApi api) {
     case GlApi::Auto: return "auto";
     case GlApi::OSMesa: return "osmesa";
     case GlApi::Egl: return "egl";
+    case GlApi::Window: return "window";
   }
   return "?";
 }
@@ -75,6 +78,29 @@ GlContext::GlContext(GlApi api) {
     }
   }
   throw GlError(std::string("no GL 4.5 core context (--gl ") + gl_api_name(api) + "): " + tried);
+}
+
+namespace {
+
+class AdoptedBinding final : public GlBinding {
+ public:
+  AdoptedBinding(GlProcLoader load, std::string name) : loader_(load), route_(std::move(name)) {}
+  void make_current() override {}  // the window's owner keeps it current
+  GlProcLoader loader() const override { return loader_; }
+  GlApi api() const override { return GlApi::Window; }
+  std::string route() const override { return route_; }
+
+ private:
+  GlProcLoader loader_;
+  std::string route_;
+};
+
+}  // namespace
+
+GlContext::GlContext(GlProcLoader loader, const std::string& route) {
+  std::string error;
+  if (!load_gl_functions(gl_, loader, &error)) throw GlError(route + ": " + error);
+  binding_ = std::make_unique<AdoptedBinding>(loader, route);
 }
 
 GlContext::~GlContext() = default;

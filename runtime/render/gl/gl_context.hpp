@@ -19,11 +19,12 @@ class GlError : public std::runtime_error {
 
 // Which API makes the context. Auto: an EGL device that is a real GPU, else
 // OSMesa. Egl: an EGL GPU device, else EGL surfaceless (Mesa), else Mesa's
-// software EGL device. OSMesa: OSMesa only.
-enum class GlApi { Auto, OSMesa, Egl };
+// software EGL device. OSMesa: OSMesa only. Window: a context some window
+// system made current (the viewer's GLFW window), adopted, never created here.
+enum class GlApi { Auto, OSMesa, Egl, Window };
 
-const char* gl_api_name(GlApi api);  // "auto", "osmesa", "egl"
-std::optional<GlApi> parse_gl_api(const std::string& name);
+const char* gl_api_name(GlApi api);  // "auto", "osmesa", "egl", "window"
+std::optional<GlApi> parse_gl_api(const std::string& name);  // the first three: Window is never asked for by name
 
 class GlBinding;  // gl_binding.hpp
 
@@ -31,6 +32,9 @@ class GlBinding;  // gl_binding.hpp
 class GlContext {
  public:
   explicit GlContext(GlApi api = GlApi::Auto);  // throws GlError naming every route tried
+  // Adopts the context current on this thread (a window's), loading GL
+  // through `loader`; its owner keeps it current and destroys it after this.
+  GlContext(GlProcLoader loader, const std::string& route);  // throws GlError
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

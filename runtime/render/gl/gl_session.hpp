@@ -18,6 +18,8 @@ namespace csg::render::gl {
 class GlSession {
  public:
   explicit GlSession(GlApi api = GlApi::Auto) : api_(api) {}
+  // Over the window context current on this thread (GlContext's adopting constructor).
+  GlSession(GlProcLoader loader, const std::string& route) : api_(GlApi::Window) { context_.emplace(loader, route); }
   GlSession(const GlSession&) = delete;
   GlSession& operator=(const GlSession&) = delete;
 
