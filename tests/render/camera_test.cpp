@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "runtime/render/core/camera.hpp"
@@ -87,6 +88,27 @@ TEST(ParseCamera, OrthoWidth) {
     EXPECT_FALSE(parse_camera(bad, base, error)) << bad;
     EXPECT_NE(error.find("--camera"), std::string::npos) << bad;
   }
+}
+
+TEST(FormatCamera, ReadsBackExactly) {
+  std::string error;
+  Camera c;
+  c.eye = {3.890309596346918, -0.1, 1e-7};
+  c.at = {0.5, 2.0 / 3.0, -4};
+  c.up = {0, 0, 1};
+  c.fov_deg = 33.3;
+  for (const Camera& cam : {c, looking_down(2.5)}) {
+    const std::string text = format_camera(cam);
+    auto back = parse_camera(text, Camera{}, error);
+    ASSERT_TRUE(back) << text << ": " << error;
+    EXPECT_EQ(format_camera(*back), text);
+    for (auto [x, y] : {std::pair{back->eye.x, cam.eye.x}, {back->eye.y, cam.eye.y}, {back->eye.z, cam.eye.z},
+                        {back->at.y, cam.at.y}, {back->up.z, cam.up.z}, {back->fov_deg, cam.fov_deg},
+                        {back->ortho_width, cam.ortho_width}})
+      EXPECT_EQ(x, y) << text;
+  }
+  EXPECT_EQ(format_camera(Camera{}), "eye=0,0,5,at=0,0,0,up=0,1,0,fov=40");
+  EXPECT_NE(format_camera(looking_down(2.5)).find(",ortho=2.5"), std::string::npos);
 }
 
 }  // namespace

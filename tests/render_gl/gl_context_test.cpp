@@ -7,6 +7,8 @@
 #include <bit>
 #include <cstdint>
 
+#include <GL/osmesa.h>
+
 #include "runtime/render/gl/egl_library.hpp"
 #include "runtime/render/gl/gl_binding.hpp"
 #include "runtime/render/gl/gl_draw.hpp"
@@ -41,6 +43,23 @@ TEST(GlApiNames, RoundTrip) {
   for (GlApi a : {GlApi::Auto, GlApi::OSMesa, GlApi::Egl}) EXPECT_EQ(parse_gl_api(gl_api_name(a)), a);
   EXPECT_EQ(parse_gl_api("glx"), std::nullopt);
   EXPECT_EQ(parse_gl_api("EGL"), std::nullopt);
+  EXPECT_EQ(parse_gl_api("window"), std::nullopt);  // adopted only, never asked for by name
+}
+
+// The viewer's route: a context someone else made current (here OSMesa's),
+// adopted through its GetProcAddress, draws like the one that made it.
+GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+GlProc no_proc(const char*) { return nullptr; }
+
+TEST(GlContexts, AdoptsTheCurrentContext) {
+  GlContext made(GlApi::OSMesa);
+  GlContext adopted(&osmesa_proc, "adopted for the test");
+  EXPECT_EQ(adopted.api(), GlApi::Window);
+  EXPECT_EQ(adopted.route(), "adopted for the test");
+  EXPECT_EQ(adopted.renderer(), made.renderer());
+  const FrameOutputs a = pattern(adopted, 7, 5), b = pattern(made, 7, 5);
+  EXPECT_EQ(a.color, b.color);
+  EXPECT_THROW(GlContext(&no_proc, "nothing"), GlError);
 }
 
 TEST(GlContexts, OsmesaRoute) {

@@ -98,6 +98,14 @@ try:
         ok, _ = same(shots["view"], shots["param"])
         check(not ok, "param radius 0.6 changes the picture")
 
+        # The cpu backend draws into a texture: its screenshot is csgc render --backend cpu's.
+        cpu_shot, cpu_ref = os.path.join(tmp, "cpu.exr"), os.path.join(tmp, "ref_cpu.exr")
+        r = view(env, model, f"camera {cam}\nscreenshot {cpu_shot}\n", tmp, "--backend", "cpu", "--size", "48x48")
+        check(r.returncode == 0, f"--backend cpu: {r.returncode} {r.stderr}")
+        render(model, cpu_ref, "--size", "48x48", "--camera", cam, "--backend", "cpu")
+        ok, out = same(cpu_shot, cpu_ref) if os.path.exists(cpu_shot) else (False, "no screenshot")
+        check(ok, f"--backend cpu screenshot matches csgc render --backend cpu: {out}")
+
         # Reload: a broken save of an imported file keeps the last picture and reports the
         # diagnostic as csgc check does; a fixed save (written and renamed, as editors do) shows it.
         lib = os.path.join(tmp, "ball.csg")

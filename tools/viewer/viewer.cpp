@@ -164,6 +164,7 @@ class Viewer {
   bool full_ = false;        // shown_ is at the view's full size
   double full_ms_ = 0;       // the last full frame's render time
   double frame_ms_ = 0;
+  double compile_ms_ = 0;
   long long capped_ = 0;
   Clock::time_point last_input_{};
   bool playing_ = false;
@@ -349,6 +350,7 @@ void Viewer::panel() {
   ImGui::Text("%s  [%s]", scene_.scene().name.c_str(), options_.request.renderer.c_str());
   ImGui::Text("frame %.0f ms (%dx%d%s), %lld capped rays", frame_ms_, shown_.width, shown_.height,
               full_ ? "" : ", reduced", capped_);
+  if (compile_ms_ > 0) ImGui::Text("shader compile %.0f ms", compile_ms_);
   if (ImGui::SliderFloat("eps", &log2_eps_, -24, -4, "2^%.1f")) {
     view_.eps = std::exp2(static_cast<double>(log2_eps_));
     changed = true;
@@ -555,7 +557,9 @@ bool Viewer::render(int divisor) {
   std::optional<driver::Frame> f = r.render(job, ro, std::cerr);
   dirty_ = false;
   if (!f) return false;
-  frame_ms_ = ms_since(t0);
+  // The frame's own cost, without a first shader compile (a reload, a new effect).
+  frame_ms_ = f->compile_ms > 0 ? f->render_ms : ms_since(t0);
+  compile_ms_ = f->compile_ms;
   if (divisor == 1) full_ms_ = frame_ms_;
   capped_ = f->capped_rays;
   shown_ = std::move(f->image);
