@@ -107,22 +107,24 @@ try:
         check(ok, f"--backend cpu screenshot matches csgc render --backend cpu: {out}")
 
         # Reload: a broken save of an imported file keeps the last picture and reports the
-        # diagnostic as csgc check does; a fixed save (written and renamed, as editors do) shows it.
+        # diagnostic as csgc check does; a fixed save (written and renamed, as editors do) shows it,
+        # with the camera and the param values kept.
         lib = os.path.join(tmp, "ball.csg")
         main = os.path.join(tmp, "main.csg")
-        open(lib, "w").write("import primitives;\nfn ball() -> shape = sphere(r: 1);\n")
-        open(main, "w").write('import "ball.csg";\nscene main bounds(vec3(-2), vec3(2)) = ball();\n')
+        open(lib, "w").write("import primitives;\nfn ball(r: num) -> shape = sphere(r: r);\n")
+        open(main, "w").write('import "ball.csg";\nparam radius = 1 in [0.3, 1.5];\n'
+                               'scene main bounds(vec3(-2), vec3(2)) = ball(radius);\n')
         a, b, c = (os.path.join(tmp, n + ".exr") for n in "abc")
         steps = os.path.join(tmp, "reload.txt")
-        open(steps, "w").write(f"size 64x64\ncamera {cam}\nwait-frame\nscreenshot {a}\nwait-reload\n"
+        open(steps, "w").write(f"size 64x64\ncamera {cam}\nparam radius 0.8\nwait-frame\nscreenshot {a}\nwait-reload\n"
                                f"screenshot {b}\nwait-reload\nwait-frame\nscreenshot {c}\nquit\n")
         p = subprocess.Popen([CSGC, "view", main, "--script", steps], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True, env=env)
         if wait_for(a, p):
-            open(lib, "w").write("import primitives;\nfn ball() -> shape = sphere(r: 1) +;\n")
+            open(lib, "w").write("import primitives;\nfn ball(r: num) -> shape = sphere(r: r) +;\n")
         if wait_for(b, p):
             t0 = time.time()
-            open(lib + ".tmp", "w").write("import primitives;\nfn ball() -> shape = sphere(r: 0.5);\n")
+            open(lib + ".tmp", "w").write("import primitives;\nfn ball(r: num) -> shape = sphere(r: r * 0.6);\n")
             os.replace(lib + ".tmp", lib)
             if wait_for(c, p):
                 print(f"fixed save to new picture: {time.time() - t0:.2f} s")
@@ -137,13 +139,13 @@ try:
             ok, o = same(a, b)
             check(ok, f"a broken save keeps the last picture: {o}")
             fixed = open(lib).read()
-            open(lib, "w").write("import primitives;\nfn ball() -> shape = sphere(r: 1) +;\n")
+            open(lib, "w").write("import primitives;\nfn ball(r: num) -> shape = sphere(r: r) +;\n")
             chk = subprocess.run([CSGC, "check", main], capture_output=True, text=True)
             check(chk.returncode == 1 and "[expected-expression]" in chk.stderr and chk.stderr in err,
                   f"the diagnostic as csgc check prints it: {chk.stderr!r} in {err!r}")
             open(lib, "w").write(fixed)
             new_ref = os.path.join(tmp, "ref_c.exr")
-            render(main, new_ref, "--size", "64x64", "--camera", cam)
+            render(main, new_ref, "--size", "64x64", "--camera", cam, "--param", "radius=0.8")  # kept by name
             ok, o = same(c, new_ref)
             check(ok, f"the fixed save shows the new scene: {o}")
             ok, _ = same(a, c)
