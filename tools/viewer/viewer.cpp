@@ -161,7 +161,9 @@ class Viewer {
 
   image::Image shown_;       // the last full or reduced frame, as displayed
   bool dirty_ = true;        // the view changed since the last frame
-  bool full_ = false;        // shown_ is at the view's full size
+  bool full_ = false;        // shown_ is the current view at full size
+  bool reduced_ = false;     // shown_ is a reduced frame, to refine when the input stops
+  bool render_failed_ = false;
   double full_ms_ = 0;       // the last full frame's render time
   double frame_ms_ = 0;
   double compile_ms_ = 0;
@@ -248,7 +250,7 @@ bool Viewer::open_window() {
 }
 
 void Viewer::frame() {
-  const bool busy = script_ || dirty_ || playing_ || !full_;
+  const bool busy = script_ || dirty_ || playing_ || reduced_;
   if (busy) glfwPollEvents();
   else glfwWaitEventsTimeout(0.1);  // wakes for the watcher and background compiles
   if (watcher_.changed()) scene_.request_reload();
@@ -272,7 +274,7 @@ void Viewer::frame() {
     if (interacting && full_ms_ > kInteractiveMs)
       while (divisor < 8 && full_ms_ / (divisor * divisor) > kInteractiveMs) divisor *= 2;
     render(divisor);
-  } else if (!full_ && !interacting && !quit_) {
+  } else if (reduced_ && !interacting && !quit_) {
     render(1);  // refine once the input stops
   }
   draw_image();
@@ -430,6 +432,10 @@ void Viewer::fail(const Step& s, fe::DiagKind kind, const std::string& message) 
 void Viewer::run_script() {
   while (!quit_) {
     if (wait_ == Wait::Frame) {
+      if (render_failed_) {
+        fail(script_->steps[pc_ - 1], fe::DiagKind::ScriptStepFailed, "wait-frame: the frame could not be rendered");
+        return;
+      }
       if (dirty_ || !full_ || swaps_ <= wait_swaps_) return;
       wait_ = Wait::None;
     } else if (wait_ == Wait::Reload) {
@@ -556,7 +562,9 @@ bool Viewer::render(int divisor) {
   const auto t0 = Clock::now();
   std::optional<driver::Frame> f = r.render(job, ro, std::cerr);
   dirty_ = false;
-  if (!f) return false;
+  full_ = reduced_ = false;
+  render_failed_ = !f;
+  if (!f) return false;  // printed; tried again when the view changes
   // The frame's own cost, without a first shader compile (a reload, a new effect).
   frame_ms_ = f->compile_ms > 0 ? f->render_ms : ms_since(t0);
   compile_ms_ = f->compile_ms;
@@ -565,6 +573,7 @@ bool Viewer::render(int divisor) {
   shown_ = std::move(f->image);
   apply_view(shown_, view_, scene_.compilation().module->materials);
   full_ = divisor == 1;
+  reduced_ = !full_;
   upload(shown_);
   return true;
 }
