@@ -8,6 +8,7 @@ add_subdirectory(golden)
 add_subdirectory(examples)
 add_subdirectory(render)
 add_subdirectory(render_cpu)
+add_subdirectory(render_mask)  # csgc render --2d
 add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(glsl_ia)
@@ -84,6 +85,10 @@ set_tests_properties(kernel_cli PROPERTIES LABELS "cli;kernel")
 add_test(NAME mesh_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(mesh_cli PROPERTIES LABELS cli)
+# csgc render --2d: the mask's pixels, switches and usage errors.
+add_test(NAME render_2d_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_2d_test.py
+                                    $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(render_2d_cli PROPERTIES LABELS "cli;vm")
 # The cpu renderer's --eval: every evaluator gives the same image.
 add_test(NAME cpu_eval COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cpu_eval_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,9 @@
 // Reading and writing frames. Errors come back as values with a message;
 // a failed write leaves no file behind (each write goes to a temporary name
 // in the same directory and is renamed into place).
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "runtime/image/image.hpp"
@@ -23,6 +25,9 @@ struct ReadResult {
 // 8-bit RGBA: the sRGB transfer curve applied to linear RGB (clamped to
 // 0..1), alpha stored as is.
 WriteResult write_png(const std::string& path, const Image& img);
+// 8-bit grayscale (a 2D mask): `bytes` row-major from the top, width *
+// height of them.
+WriteResult write_gray_png(const std::string& path, int width, int height, std::span<const std::uint8_t> bytes);
 // Linear RGBA (sRGB inverted). A PNG holds color only: depth is +inf, the
 // normal 0 and the material kNoMaterial everywhere.
 ReadResult read_png(const std::string& path);

@@ -61,6 +61,26 @@ WriteResult write_png(const std::string& path, const Image& img) {
   return {error};
 }
 
+WriteResult write_gray_png(const std::string& path, int width, int height, std::span<const std::uint8_t> bytes) {
+  if (width <= 0 || height <= 0 || bytes.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+    return {"write_gray_png " + path + ": empty or inconsistent image"};
+  std::string error = detail::write_atomically(path, [&](const std::string& temp) -> std::string {
+    png_image pi;
+    std::memset(&pi, 0, sizeof pi);
+    pi.version = PNG_IMAGE_VERSION;
+    pi.width = static_cast<png_uint_32>(width);
+    pi.height = static_cast<png_uint_32>(height);
+    pi.format = PNG_FORMAT_GRAY;
+    if (!png_image_write_to_file(&pi, temp.c_str(), 0, bytes.data(), 0, nullptr)) {
+      std::string msg = pi.message;
+      png_image_free(&pi);
+      return "write_gray_png " + path + ": " + msg;
+    }
+    return "";
+  });
+  return {error};
+}
+
 ReadResult read_png(const std::string& path) {
   png_image pi;
   std::memset(&pi, 0, sizeof pi);

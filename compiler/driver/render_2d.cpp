@@ -1,0 +1,15 @@
+#include "compiler/driver/render_2d.hpp"
+
+namespace csg::driver {
+
+render::Mask render_2d(const SceneJob& sj, CpuEval eval, const render::MaskOptions& options, render::MaskStats* stats,
+                       bool* is_vm) {
+  if (!sj.module || !sj.scene) {
+    if (stats) *stats = render::MaskStats{};
+    return {};
+  }
+  const auto field = cpu_field(sj, eval, is_vm);
+  return render::render_mask(*field, sj.width, sj.height, options, stats);
+}
+
+}  // namespace csg::driver
