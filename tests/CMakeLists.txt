@@ -89,6 +89,11 @@ set_tests_properties(mesh_cli PROPERTIES LABELS cli)
 add_test(NAME render_2d_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_2d_test.py
                                     $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_2d_cli PROPERTIES LABELS "cli;vm")
+# bench/peers/run.sh (optional, never run by CI) skips when cargo is missing, building nothing.
+add_test(NAME peers_bench_skip
+         COMMAND bash -c "out=$(CARGO=/nonexistent/cargo bash \"$0\" \"$1\") && echo \"$out\" && echo \"$out\" | grep -q 'cargo not found.*skipping'"
+                 ${PROJECT_SOURCE_DIR}/bench/peers/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(peers_bench_skip PROPERTIES LABELS cli)
 # The cpu renderer's --eval: every evaluator gives the same image.
 add_test(NAME cpu_eval COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/cpu_eval_test.py
                                $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
