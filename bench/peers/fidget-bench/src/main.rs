@@ -88,14 +88,14 @@ where
 }
 
 fn nalgebra_translation2(x: f32, y: f32) -> nalgebra::Matrix3<f32> {
-    let mut m = nalgebra::Matrix3<f32>::identity();
+    let mut m = nalgebra::Matrix3::<f32>::identity();
     m[(0, 2)] = x;
     m[(1, 2)] = y;
     m
 }
 
 fn nalgebra_translation3(x: f32, y: f32, z: f32) -> nalgebra::Matrix4<f32> {
-    let mut m = nalgebra::Matrix4<f32>::identity();
+    let mut m = nalgebra::Matrix4::<f32>::identity();
     m[(0, 3)] = x;
     m[(1, 3)] = y;
     m[(2, 3)] = z;
