@@ -6,7 +6,8 @@
 //     ray from z = EYE_Z is the surface at z = EYE_Z - t, which falls in
 //     fidget's voxel column as depth d = floor((z + 1) D / 2 + 1/2) (voxel
 //     k's centre is z = -1 + (2k + 1)/D; d - 1 is the topmost voxel inside;
-//     0: empty). Prints "within1 F mask F maxdiff N".
+//     0: empty). Prints "within1 F mask F maxdiff N" over the pixels fidget
+//     does not mark saturated (solid up to z = 1), and their count.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
   if (mode != "3d" || argc != 5) return fail("3d needs EYE_Z");
   const double eye_z = std::atof(argv[4]);
   const double d_voxels = theirs.w;  // fidget's depth resolution is the image size
-  std::size_t within = 0, mask_same = 0;
+  std::size_t within = 0, mask_same = 0, saturated = 0;
   long maxdiff = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const float t = img.depth[k];
@@ -80,12 +81,25 @@ int main(int argc, char** argv) {
       ours_d = std::max(1L, std::min(ours_d, static_cast<long>(d_voxels)));
     }
     const long their_d = static_cast<long>(theirs.v[k]);
+    // fidget marks a column whose top voxel is inside as saturated (depth
+    // D): the solid reaches the face z = 1, where csgc's ray starts inside
+    // and answers the first zero of f below it (docs/rendering.md); apart.
+    if (their_d == static_cast<long>(d_voxels)) {
+      ++saturated;
+      continue;
+    }
     mask_same += (ours_d > 0) == (their_d > 0);
     const long diff = std::labs(ours_d - their_d);
     within += diff <= 1;
+    if (diff > 1 && std::getenv("PEER_COMPARE_SHOW") && maxdiff < 100000) {
+      std::fprintf(stderr, "pixel %zu %zu: csgc %ld fidget %ld\n", k % static_cast<std::size_t>(theirs.w),
+                   k / static_cast<std::size_t>(theirs.w), ours_d, their_d);
+    }
     maxdiff = std::max(maxdiff, diff);
   }
-  std::printf("within1 %.6f mask %.6f maxdiff %ld\n", static_cast<double>(within) / static_cast<double>(n),
-              static_cast<double>(mask_same) / static_cast<double>(n), maxdiff);
+  const double rest = static_cast<double>(n - saturated);
+  std::printf("within1 %.6f mask %.6f maxdiff %ld (of %zu pixels; %zu saturated apart)\n",
+              static_cast<double>(within) / rest, static_cast<double>(mask_same) / rest, maxdiff, n - saturated,
+              saturated);
   return 0;
 }
