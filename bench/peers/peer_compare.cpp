@@ -91,10 +91,6 @@ int main(int argc, char** argv) {
     mask_same += (ours_d > 0) == (their_d > 0);
     const long diff = std::labs(ours_d - their_d);
     within += diff <= 1;
-    if (diff > 1 && std::getenv("PEER_COMPARE_SHOW") && maxdiff < 100000) {
-      std::fprintf(stderr, "pixel %zu %zu: csgc %ld fidget %ld\n", k % static_cast<std::size_t>(theirs.w),
-                   k / static_cast<std::size_t>(theirs.w), ours_d, their_d);
-    }
     maxdiff = std::max(maxdiff, diff);
   }
   const double rest = static_cast<double>(n - saturated);
