@@ -2,6 +2,6 @@
 # renderer registry (render_setup.cpp, renderers.cpp), which every front end shares.
 add_library(csg_driver STATIC driver.cpp numbers.cpp render_setup.cpp renderers.cpp)
 target_link_libraries(csg_driver
-  PUBLIC csg_lower csg_vm csg_passes csg_ir csg_eval csg_sema csg_frontend csg_render_core csg_render_reference csg_render_cpu csg_render_glsl csg_image
+  PUBLIC csg_lower csg_vm csg_passes csg_ir csg_eval csg_sema csg_frontend csg_render_core csg_render_reference csg_render_cpu csg_render_embree csg_render_glsl csg_image
          csg_backend_glsl
   PRIVATE csg_ir_field csg_gl_render_logic csg_defaults)

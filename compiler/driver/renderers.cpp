@@ -105,6 +105,28 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   return f;
 }
 
+std::optional<Frame> embree_frame(const SceneJob& sj, const RendererOptions& options, std::ostream& err) {
+  render::EmbreeOptions eo;
+  eo.threads = options.threads;
+  eo.packets = options.embree_packets;
+  Frame f;
+  render::EmbreeStats st;
+  try {
+    f.image = render_with_embree(sj, eo, &st);
+  } catch (const std::runtime_error& e) {  // Embree could not make a device or build the scene
+    err << "csgc: error: " << e.what() << "\n";
+    return std::nullopt;
+  }
+  f.render_ms = st.seconds * 1000;
+  f.capped_rays = st.capped_primary;
+  char line[256];
+  std::snprintf(line, sizeof line, "embree (%s): %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
+                eo.packets ? "8-ray packets" : "single rays", st.seconds, static_cast<long long>(st.rays),
+                static_cast<long long>(st.interval_evals), static_cast<long long>(st.capped_rays));
+  f.summary = line;
+  return f;
+}
+
 bool glsl_available(const RendererOptions& options, std::string* why) {
   std::string reason;
   if (render::gl_available(gl_api(options.gl), &reason)) return true;
@@ -171,6 +193,15 @@ image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& optio
   return render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
 }
 
+image::Image render_with_embree(const SceneJob& sj, const render::EmbreeOptions& options, render::EmbreeStats* stats) {
+  if (!sj.module || !sj.scene) {
+    if (stats) *stats = render::EmbreeStats{};
+    return {};
+  }
+  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+  return render::render_embree(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+}
+
 image::Image render_with_glsl(const SceneJob& sj, render::GlRenderStats* stats, const render::GlRenderOptions& options) {
   if (!sj.module || !sj.scene) throw std::invalid_argument("render job without a module or scene");
   const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
@@ -197,6 +228,8 @@ const std::vector<Renderer>& renderers() {
       {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
       {"cpu", "CPU, double precision: threads, 8-ray packets, region culling", false, 0x1p-53, 0, reference_available,
        cpu_frame},
+      {"embree", "CPU, double precision: Embree user geometry, 8-ray packets", false, 0x1p-53, 0, reference_available,
+       embree_frame},
   };
   return all;
 }

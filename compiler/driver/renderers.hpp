@@ -15,6 +15,7 @@
 #include "runtime/image/image.hpp"
 #include "runtime/render/gl/glsl_renderer.hpp"
 #include "runtime/render/cpu/render_cpu.hpp"
+#include "runtime/render/embree/render_embree.hpp"
 #include "runtime/render/reference/render_reference.hpp"
 
 namespace csg::driver {
@@ -38,6 +39,8 @@ struct RendererOptions {
   // The interpreter by default: the renderer bisects in double, where the VM
   // runs one box at a time and measured no faster (docs/performance.md).
   CpuEval cpu_eval = CpuEval::Interp;
+  // embree: primary rays in 8-ray packets (rtcIntersect8), else one at a time.
+  bool embree_packets = true;
 };
 
 // One frame and its costs.
@@ -81,6 +84,9 @@ image::Image render_with_reference(const SceneJob& job, render::RenderStats* sta
 // options.specialize is used as given (the registry's cpu entry picks it per evaluator).
 image::Image render_with_cpu(const SceneJob& job, const render::CpuOptions& options, render::CpuStats* stats = nullptr,
                              CpuEval eval = CpuEval::Auto);
+// Over the interpreter's Field, as the reference renderer.
+image::Image render_with_embree(const SceneJob& job, const render::EmbreeOptions& options,
+                                render::EmbreeStats* stats = nullptr);
 // Throws std::invalid_argument on a job without module or scene (and on
 // what render_glsl rejects), InternalError when the emitted program does not build.
 image::Image render_with_glsl(const SceneJob& job, render::GlRenderStats* stats = nullptr,

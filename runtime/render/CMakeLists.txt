@@ -5,3 +5,4 @@ add_subdirectory(reference)  # csg_render_reference: scalar CPU ray caster over 
 add_subdirectory(cpu)        # csg_render_cpu: threaded, packeted, region-culling CPU ray caster
 add_subdirectory(gl)         # csg_render_glsl: an emitted GLSL program run headless (OSMesa or EGL)
 add_subdirectory(kernel)     # csg_render_kernel: loads compiled kernels (csg/kernel.h) as a Field
+add_subdirectory(embree)     # csg_render_embree: objects as Embree user geometries, bisected in double

@@ -203,7 +203,7 @@ with tempfile.TemporaryDirectory() as tmp:
             hits += 25 * (px * px + py * py) / (1 + px * px + py * py) < 1
     exr_channels = "A B G N.X N.Y N.Z R Z materialId"
     miss = 0xFFFFFFFF
-    for backend, tol in [("reference", 2.0 ** -15), ("glsl", 1e-4), ("cpu", 2.0 ** -15)]:
+    for backend, tol in [("reference", 2.0 ** -15), ("glsl", 1e-4), ("cpu", 2.0 ** -15), ("embree", 2.0 ** -15)]:
         out_exr = os.path.join(tmp, f"probe_{backend}.exr")
         out_png = os.path.join(tmp, f"probe_{backend}.png")
         check(f"render {backend} sphere exr", ["render", SPHERE, "-o", out_exr, "--backend", backend] + camera, 0)
@@ -239,6 +239,11 @@ with tempfile.TemporaryDirectory() as tmp:
           err_has="[2/2]")
     check("render cpu stats", ["render", SPHERE, "-o", png, "--size", "16x16", "--backend", "cpu", "--threads", "2",
                                "--specialize", "on", "--stats"], 0, err_has="region evaluations")
+    check("bench embree, single rays", ["bench", SPHERE, "--size", "16x16", "--eps-sweep", "2^-4:2^-5", "--runs", "1",
+                                        "--csv", os.path.join(tmp, "e.csv"), "--backend", "embree", "--threads", "2",
+                                        "--no-packets"], 0, err_has="[2/2]")
+    check("render embree stats", ["render", SPHERE, "-o", png, "--size", "16x16", "--backend", "embree", "--stats"], 0,
+          err_has="embree (8-ray packets)")
     check("bench bad sweep", ["bench", SPHERE, "--eps-sweep", "1e-3:1e-5"], 2, err_has="--eps-sweep")
 
 print(f"{count - len(failures)} passed, {len(failures)} failed")

@@ -44,9 +44,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
       ->check(CLI::IsMember(driver::renderer_names()))->capture_default_str();
   cmd.add_option("--gl", a.gl, "GL context for glsl: auto (an EGL GPU device, else OSMesa), osmesa or egl")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}))->capture_default_str();
-  cmd.add_option("--threads", a.threads, "Threads of the CPU renderers (reference, cpu; default: one per core)")
+  cmd.add_option("--threads", a.threads, "Threads of the CPU renderers (reference, cpu, embree; default: one per core)")
       ->check(CLI::Range(1u, 1024u));
   cmd.add_flag("--no-region-cull", a.no_region_cull, "cpu: bisect every ray over its whole span (no tile x depth culling)");
+  cmd.add_flag("--no-packets", a.no_packets, "embree: cast primary rays one at a time (rtcIntersect1), not in 8-ray packets");
   cmd.add_option("--specialize", a.specialize,
                  "cpu: specialize the field per region: on, off or auto (off: it did not pay at 256x256, docs/performance.md)")
       ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str();
@@ -62,6 +63,7 @@ driver::RendererOptions renderer_options(const RenderArgs& a) {
   o.gl = a.gl;
   o.threads = a.threads;
   o.cpu_region_cull = !a.no_region_cull;
+  o.embree_packets = !a.no_packets;
   if (a.specialize != "auto") o.cpu_specialize = a.specialize == "on";
   o.cpu_eval = a.eval == "vm" ? driver::CpuEval::Vm : a.eval == "auto" ? driver::CpuEval::Auto : driver::CpuEval::Interp;
   return o;

@@ -23,7 +23,7 @@ Vec3 shade_surface(SurfaceTracer& tracer, const SceneDesc& scene, const RenderJo
   // Shadow rays start 2 shadow_eps off the surface: their coarse segments
   // near the origin must not enclose the surface they leave.
   const Vec3 shadow_origin = hit.p + (2 * job.shadow_eps) * hit.n;
-  if (fx.shadows && tracer.trace(Ray{shadow_origin, setup.light}, 0, job.shadow_eps)) vis = 0;
+  if (fx.shadows && tracer.occluded(Ray{shadow_origin, setup.light}, job.shadow_eps)) vis = 0;
   Vec3 color = blinn_phong(m, hit.n, ray.dir, setup.light, vis);
   double r = m.reflect;
   if (fx.reflections > 0 && r == 0) r = kDefaultReflect;

@@ -41,6 +41,9 @@ class SurfaceTracer {
  public:
   virtual ~SurfaceTracer() = default;
   virtual std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) = 0;
+  // Whether a shadow ray meets the surface (the first segment holding one,
+  // as trace finds it); a renderer with a cheaper test (no hit record) overrides it.
+  virtual bool occluded(const Ray& ray, double eps) { return trace(ray, 0, eps).has_value(); }
 };
 
 // A primary pixel's linear RGB: `first` is the primary ray's hit (nullopt: a

@@ -1,6 +1,7 @@
 #pragma once
 // One ray against one scene by depth-first interval bisection
-// (docs/rendering.md, "Ray casting by interval bisection"), in double.
+// (docs/rendering.md, "Ray casting by interval bisection"), in double:
+// clipped to the bounds, then render/core's SegmentBisector.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "runtime/render/core/camera.hpp"
 #include "runtime/render/core/field.hpp"
 #include "runtime/render/core/ray_clip.hpp"
+#include "runtime/render/core/segment_bisection.hpp"
 
 namespace csg::render {
 
@@ -40,7 +42,7 @@ class RayCaster {
  private:
   Field* field_;
   double lo_[3], hi_[3];
-  std::vector<double> stack_;  // far ends of the segments still to visit
+  SegmentBisector bisector_;
 };
 
 // One-shot convenience for tests.

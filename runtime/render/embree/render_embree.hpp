@@ -1,0 +1,38 @@
+#pragma once
+// The Embree renderer (`--backend embree`): docs/rendering.md in double
+// precision over any Field, the scene's shape placed as an Embree user
+// geometry (embree_caster.hpp) whose box is the scene's bounds; primary rays
+// in 8-ray packets (rtcIntersect8) or one at a time (rtcIntersect1), shadow
+// rays through rtcOccluded1, shading through render/core. Rows over a
+// std::thread pool; the output depends neither on the thread count nor on
+// packets (each ray answers what it answers alone: the reference's image).
+#include <cstdint>
+
+#include "runtime/image/image.hpp"
+#include "runtime/render/core/field.hpp"
+#include "runtime/render/core/render_job.hpp"
+#include "runtime/render/core/scene.hpp"
+
+namespace csg::render {
+
+struct EmbreeOptions {
+  unsigned threads = 0;  // 0: std::thread::hardware_concurrency()
+  bool packets = true;   // primary rays 8 at a time (rtcIntersect8); off: rtcIntersect1 per ray
+};
+
+struct EmbreeStats {
+  double seconds = 0;  // scene build and render
+  std::int64_t rays = 0;  // every ray cast: primary, shadow, reflected, transparency layers
+  std::int64_t primary_rays = 0;
+  std::int64_t interval_evals = 0;
+  std::int64_t capped_rays = 0;
+  std::int64_t capped_primary = 0;
+};
+
+// An empty Image (0x0) when the scene has no materials or the size is below 1.
+// job.params may be empty or shorter (the scene's defaults fill the rest).
+// Throws std::runtime_error when Embree fails.
+image::Image render_embree(const Field& field, const SceneDesc& scene, const RenderJob& job,
+                           const EmbreeOptions& options = {}, EmbreeStats* stats = nullptr);
+
+}  // namespace csg::render
