@@ -3,7 +3,7 @@
 # switch side by side in one run, as a markdown table of render ms (median
 # of RUNS; glsl's is the draw, its compile apart). The rows are interleaved
 # per scene so that load on a shared machine hits every column alike.
-# Usage: scripts/cpu_bench.sh [CSGC] [SIZE] [RUNS] [SCENE...]   (default: every examples/paper scene)
+# Usage: [CONFIGS=...] scripts/cpu_bench.sh [CSGC] [SIZE] [RUNS] [SCENE...]   (default: every examples/paper scene)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 csgc=${1:-build/dev/bin/csgc}
@@ -15,6 +15,8 @@ scenes=("$@")
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 configs=("reference" "glsl" "cpu --no-region-cull" "cpu" "cpu --specialize on")
+# CONFIGS="reference;cpu;embree;embree --no-packets" picks other columns (';'-separated).
+[ -z "${CONFIGS:-}" ] || IFS=';' read -r -a configs <<< "$CONFIGS"
 echo "| scene | $(printf '%s | ' "${configs[@]}")cpu / reference |"
 echo "|---|$(printf -- '---:|%.0s' "${configs[@]}")---:|"
 for f in "${scenes[@]}"; do
