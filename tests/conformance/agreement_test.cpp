@@ -1,12 +1,15 @@
-// Case 2: glsl and reference agree on every paper scene (scene main) at the
-// same job: 128x128 (the renders case 1 makes), the default eps 2^-16; and
-// with the orthographic camera on some paper scenes and the .vm models.
+// Case 2: glsl agrees with the oracle (embree) on every paper scene (scene
+// main) at the same job: 128x128 (the renders case 1 makes), the default eps
+// 2^-16; and with the orthographic camera on some paper scenes and the .vm
+// models. Embree itself is the interpreter reference renderer's image bit
+// for bit on every paper scene.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "tests/conformance/probe.hpp"
@@ -29,15 +32,15 @@ constexpr double kMaxMismatchFraction = 0.001;  // 16 pixels at 128x128
 constexpr int kMaxBeyondK = 8;
 constexpr double kMinSameMaterial = 0.998;
 
-// Renders job (size kSize) on both backends (cached under key) and checks
-// the masks, depths and materials agree within the tolerances above.
+// Renders job (size kSize) on glsl and the oracle (cached under key) and
+// checks the masks, depths and materials agree within the tolerances above.
 void expect_agreement(const std::string& id, const driver::SceneJob& job, const std::string& key) {
   require_available(glsl_backend());
   const image::Image& g = cached_render(glsl_backend(), key, job).img;
-  const image::Image& r = cached_render(reference_backend(), key, job).img;
+  const image::Image& r = cached_render(oracle_backend(), key, job).img;
   ASSERT_EQ(g.width, kSize);
   ASSERT_EQ(r.width, kSize);
-  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, reference_backend());
+  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, oracle_backend());
   const render::CameraFrame frame = render::camera_frame(job.camera);
   const double eps = job.eps, w = kBand * eps;
   int mismatch = 0, illegit = 0, both = 0, same_material = 0, beyond_k = 0, depth_fail = 0;
@@ -56,7 +59,7 @@ void expect_agreement(const std::string& id, const driver::SceneJob& job, const 
         // ...and glsl may not miss a ray that truly enters the solid.
         if (hr && by_ref.solid_inside(ray, th - w, th + 0.05, kSolidDepth)) legit = false;
         if (!legit && illegit++ < 5)
-          ADD_FAILURE() << id << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference")
+          ADD_FAILURE() << id << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : oracle_backend().name)
                         << " hits, at t = " << th << ", outside the eps band (or glsl misses solid)";
         continue;
       }
@@ -85,7 +88,7 @@ void expect_agreement(const std::string& id, const driver::SceneJob& job, const 
       const bool in_band = (glsl_early ? by_glsl : by_ref).may_hold_zero(ray, early - w, early + w);
       const bool skipped_solid = by_ref.solid_inside(ray, early + w, late - k_tol, kSolidDepth);
       if ((!in_band || skipped_solid) && depth_fail++ < 5)
-        ADD_FAILURE() << id << " pixel " << i << "," << j << ": depth glsl " << tg << " reference " << tr
+        ADD_FAILURE() << id << " pixel " << i << "," << j << ": depth glsl " << tg << " " << oracle_backend().name << " " << tr
                       << (in_band ? "" : ", the earlier answer is outside the eps band")
                       << (skipped_solid ? ", the later one stepped over solid" : "");
     }
@@ -110,6 +113,37 @@ TEST_P(Agreement, GlslMatchesTheReference) {
   driver::SceneJob job = job_for(s, kSize);
   job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
   expect_agreement(ex.id(), job, "example|" + ex.id());
+}
+
+// The oracle is the reference renderer over the interpreter, bit for bit:
+// the same bisection (render/core) over the same span of the bounds, the
+// same shading, with case 1's effects; Embree's float BVH only culls.
+// 64x64: bits need no large image (two CPU renders per scene).
+TEST_P(Agreement, EmbreeIsTheReferenceBitForBit) {
+  constexpr int kBitsSize = 64;
+  const ExampleScene& ex = GetParam();
+  Scene s = compile_example(ex.file, ex.scene);
+  ASSERT_NE(s.fn, nullptr);
+  driver::SceneJob job = job_for(s, kBitsSize);
+  job.effects = ex.effects;
+  const Rendered e = embree_backend().render(job);
+  const Rendered r = reference_backend().render(job);
+  ASSERT_EQ(e.img.width, kBitsSize);
+  ASSERT_EQ(r.img.width, kBitsSize);
+  EXPECT_EQ(e.capped, r.capped);
+  int differ = 0;
+  for (int j = 0; j < kBitsSize; ++j)
+    for (int i = 0; i < kBitsSize; ++i) {
+      const std::size_t p = e.img.index(i, j);
+      const bool same = e.img.material[p] == r.img.material[p] &&
+                        std::memcmp(&e.img.depth[p], &r.img.depth[p], sizeof(float)) == 0 &&
+                        std::memcmp(&e.img.normal[3 * p], &r.img.normal[3 * p], 3 * sizeof(float)) == 0 &&
+                        std::memcmp(&e.img.rgba[4 * p], &r.img.rgba[4 * p], 4 * sizeof(float)) == 0;
+      if (!same && differ++ < 5)
+        ADD_FAILURE() << ex.id() << " pixel " << i << "," << j << ": embree depth " << e.img.depth[p] << " reference "
+                      << r.img.depth[p];
+    }
+  EXPECT_EQ(differ, 0);
 }
 
 std::string scene_name(const ::testing::TestParamInfo<ExampleScene>& p) { return p.param.id(); }

@@ -37,6 +37,8 @@ Rendered Backend::render(const driver::SceneJob& job) const {
 
 const Backend& reference_backend() { return named("reference"); }
 const Backend& glsl_backend() { return named("glsl"); }
+const Backend& embree_backend() { return named("embree"); }
+const Backend& oracle_backend() { return embree_backend(); }
 
 const std::vector<const Backend*>& all_backends() {
   static const std::vector<const Backend*> all = [] {

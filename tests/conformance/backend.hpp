@@ -33,6 +33,10 @@ struct Backend {
 
 const Backend& reference_backend();
 const Backend& glsl_backend();
+const Backend& embree_backend();
+// The renderer the others are held against (cases 2, 5, 6): embree, itself
+// held bit for bit to the interpreter's reference renderer (case 2).
+const Backend& oracle_backend();
 const std::vector<const Backend*>& all_backends();  // the registry, in its order
 
 // Fails the test (never skips) when the backend cannot run here.

@@ -58,7 +58,7 @@ TEST(EffectsAgree, ColorsMatchAcrossBackends) {
   for (bool shadows : {false, true}) {
     const driver::SceneJob job = effects_job(s, {shadows, 0, 0});
     const image::CompareStats st =
-        image::compare(reference_backend().render(job).img, glsl_backend().render(job).img).stats;
+        image::compare(oracle_backend().render(job).img, glsl_backend().render(job).img).stats;
     std::printf("COLOR shadows %d rmse %.3g mask %zu both %zu\n", shadows, st.color_rmse, st.mask_mismatches, st.both_hit);
     EXPECT_GT(st.both_hit, kSize * kSize / 5u);
     EXPECT_LE(st.color_rmse, shadows ? 0.02 : 0.01) << "shadows " << shadows;

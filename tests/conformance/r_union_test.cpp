@@ -37,9 +37,9 @@ TEST_P(RUnion, GlslMaskMatchesTheReference) {
   // below llvmpipe's 65535 loop iterations per fragment group).
   job.max_steps = 60000;
   const Rendered& g = cached_render(glsl_backend(), "r_union|" + std::to_string(GetParam()), job);
-  const Rendered& r = cached_render(reference_backend(), "r_union|" + std::to_string(GetParam()), job);
+  const Rendered& r = cached_render(oracle_backend(), "r_union|" + std::to_string(GetParam()), job);
   EXPECT_EQ(g.capped, 0);
-  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, reference_backend());
+  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, oracle_backend());
   const render::CameraFrame frame = render::camera_frame(job.camera);
   const double w = 16 * eps;  // case 2's band
   int mismatch = 0, illegit = 0, glsl_misses = 0;
@@ -54,7 +54,7 @@ TEST_P(RUnion, GlslMaskMatchesTheReference) {
       bool legit = (hg ? by_glsl : by_ref).may_hold_zero(ray, th - w, th + w);
       if (hr && by_ref.solid_inside(ray, th - w, th + 0.05, 1e-4)) legit = false;
       if (!legit && illegit++ < 5)
-        ADD_FAILURE() << "pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference") << " hits, at t = " << th
+        ADD_FAILURE() << "pixel " << i << "," << j << ": only " << (hg ? "glsl" : oracle_backend().name) << " hits, at t = " << th
                       << ", ray " << ray.origin.x << "," << ray.origin.y << "," << ray.origin.z << " + t "
                       << ray.dir.x << "," << ray.dir.y << "," << ray.dir.z;
     }
