@@ -9,6 +9,7 @@ add_subdirectory(examples)
 add_subdirectory(render)
 add_subdirectory(render_cpu)
 add_subdirectory(render_mask)  # csgc render --2d
+add_subdirectory(render_embree)
 add_subdirectory(render_gl)
 add_subdirectory(conformance)
 add_subdirectory(glsl_ia)

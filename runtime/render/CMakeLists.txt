@@ -6,3 +6,4 @@ add_subdirectory(cpu)        # csg_render_cpu: threaded, packeted, region-cullin
 add_subdirectory(mask)       # csg_render_mask: csgc render --2d, a quadtree of pixel rects over a Field
 add_subdirectory(gl)         # csg_render_glsl: an emitted GLSL program run headless (OSMesa or EGL)
 add_subdirectory(kernel)     # csg_render_kernel: loads compiled kernels (csg/kernel.h) as a Field
+add_subdirectory(embree)     # csg_render_embree: objects as Embree user geometries, bisected in double
