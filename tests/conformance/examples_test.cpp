@@ -67,8 +67,18 @@ std::string name(const ::testing::TestParamInfo<Param>& info) {
   return std::string(std::get<0>(info.param)->name) + "_" + std::get<1>(info.param).id();
 }
 
+// Every backend but embree: Agreement.EmbreeIsTheReferenceBitForBit proves
+// embree's images are the reference's, so a second CPU pass over every example
+// would cost CI minutes (more under the sanitizers) and check nothing new.
+std::vector<const Backend*> example_backends() {
+  std::vector<const Backend*> v;
+  for (const Backend* b : all_backends())
+    if (b != &embree_backend()) v.push_back(b);
+  return v;
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRenders,
-                         ::testing::Combine(::testing::ValuesIn(all_backends()), ::testing::ValuesIn(example_scenes())),
+                         ::testing::Combine(::testing::ValuesIn(example_backends()), ::testing::ValuesIn(example_scenes())),
                          name);
 
 }  // namespace
