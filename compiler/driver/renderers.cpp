@@ -78,6 +78,7 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   render::CpuOptions cpu;
   cpu.threads = options.threads;
   cpu.region_cull = options.cpu_region_cull;
+  cpu.float_boxes = options.cpu_float;
   std::unique_ptr<render::Field> field;
   bool vm = false;
   try {
@@ -96,9 +97,9 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   f.capped_rays = st.capped_primary;
   char line[320];
   std::snprintf(line, sizeof line,
-                "cpu (%s): %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
+                "cpu (%s, %s boxes): %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
                 "%lld specializations, %lld capped rays",
-                vm ? "tape VM" : "interpreter", st.seconds, static_cast<long long>(st.rays),
+                vm ? "tape VM" : "interpreter", cpu.float_boxes ? "float" : "double", st.seconds, static_cast<long long>(st.rays),
                 static_cast<long long>(st.interval_evals), static_cast<long long>(st.region_evals), static_cast<long long>(st.regions_culled),
                 static_cast<long long>(st.specializations), static_cast<long long>(st.capped_rays));
   f.summary = line;
@@ -195,8 +196,10 @@ const std::vector<Renderer>& renderers() {
   static const std::vector<Renderer> all{
       {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame},
       {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
-      {"cpu", "CPU, double precision: threads, 8-ray packets, region culling", false, 0x1p-53, 0, reference_available,
-       cpu_frame},
+      // Float traits: the default --precision float evaluates float boxes (sound
+      // intervals, no trig error); double mode is tighter, within the same tolerances.
+      {"cpu", "CPU: threads, 8-ray packets, region culling, float or double boxes (--precision)", true, 0x1p-24, 0,
+       reference_available, cpu_frame},
   };
   return all;
 }

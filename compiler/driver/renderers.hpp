@@ -38,6 +38,8 @@ struct RendererOptions {
   // The interpreter by default: the renderer bisects in double, where the VM
   // runs one box at a time and measured no faster (docs/performance.md).
   CpuEval cpu_eval = CpuEval::Interp;
+  // cpu: the field over float boxes (false: double boxes, the reference's bits).
+  bool cpu_float = true;
 };
 
 // One frame and its costs.

@@ -63,10 +63,10 @@ with tempfile.TemporaryDirectory() as tmp:
         "eval": ["--point", "--box", "--t", "--param", "--precision", "--sandbox", "--gradient", "--material"],
         "render": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                    "--transparency", "--backend", "--gl", "-o", "--sandbox", "--shadows", "--gradient-shading",
-                   "--stats", "--threads", "--specialize", "--eval", "--no-region-cull"],
+                   "--stats", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull"],
         "bench": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                   "--transparency", "--backend", "--gl", "--eps-sweep", "--runs", "--sandbox", "--shadows",
-                  "--gradient-shading", "--threads", "--specialize", "--eval", "--no-region-cull"],
+                  "--gradient-shading", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull"],
     }
     for command, tested in flags.items():
         for flag in tested:

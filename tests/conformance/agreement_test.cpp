@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cstdio>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "tests/conformance/probe.hpp"
 #include "tests/conformance/scenes.hpp"
@@ -29,15 +31,17 @@ constexpr double kMaxMismatchFraction = 0.001;  // 16 pixels at 128x128
 constexpr int kMaxBeyondK = 8;
 constexpr double kMinSameMaterial = 0.998;
 
-// Renders job (size kSize) on both backends (cached under key) and checks
-// the masks, depths and materials agree within the tolerances above.
-void expect_agreement(const std::string& id, const driver::SceneJob& job, const std::string& key) {
-  require_available(glsl_backend());
-  const image::Image& g = cached_render(glsl_backend(), key, job).img;
+// Renders job (size kSize) on `other` (glsl unless given) and the reference
+// (cached under key) and checks the masks, depths and materials agree
+// within the tolerances above ("glsl" below: the other backend).
+void expect_agreement(const std::string& id, const driver::SceneJob& job, const std::string& key,
+                      const Backend& other = glsl_backend()) {
+  require_available(other);
+  const image::Image& g = cached_render(other, key, job).img;
   const image::Image& r = cached_render(reference_backend(), key, job).img;
   ASSERT_EQ(g.width, kSize);
   ASSERT_EQ(r.width, kSize);
-  FieldProbe by_glsl(job, glsl_backend()), by_ref(job, reference_backend());
+  FieldProbe by_glsl(job, other), by_ref(job, reference_backend());
   const render::CameraFrame frame = render::camera_frame(job.camera);
   const double eps = job.eps, w = kBand * eps;
   int mismatch = 0, illegit = 0, both = 0, same_material = 0, beyond_k = 0, depth_fail = 0;
@@ -56,7 +60,7 @@ void expect_agreement(const std::string& id, const driver::SceneJob& job, const 
         // ...and glsl may not miss a ray that truly enters the solid.
         if (hr && by_ref.solid_inside(ray, th - w, th + 0.05, kSolidDepth)) legit = false;
         if (!legit && illegit++ < 5)
-          ADD_FAILURE() << id << " pixel " << i << "," << j << ": only " << (hg ? "glsl" : "reference")
+          ADD_FAILURE() << id << " pixel " << i << "," << j << ": only " << (hg ? other.name : "reference")
                         << " hits, at t = " << th << ", outside the eps band (or glsl misses solid)";
         continue;
       }
@@ -85,14 +89,14 @@ void expect_agreement(const std::string& id, const driver::SceneJob& job, const 
       const bool in_band = (glsl_early ? by_glsl : by_ref).may_hold_zero(ray, early - w, early + w);
       const bool skipped_solid = by_ref.solid_inside(ray, early + w, late - k_tol, kSolidDepth);
       if ((!in_band || skipped_solid) && depth_fail++ < 5)
-        ADD_FAILURE() << id << " pixel " << i << "," << j << ": depth glsl " << tg << " reference " << tr
+        ADD_FAILURE() << id << " pixel " << i << "," << j << ": depth " << other.name << " " << tg << " reference " << tr
                       << (in_band ? "" : ", the earlier answer is outside the eps band")
                       << (skipped_solid ? ", the later one stepped over solid" : "");
     }
   const double n = kSize * kSize;
   const double frac = mismatch / n, mat = both ? same_material / double(both) : 1.0;
-  std::printf("AGREE %-48s mismatch %.4f (%d, illegit %d) both %d depth_max %.3g beyond_k %d material %.4f\n",
-              id.c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
+  std::printf("AGREE %s %-48s mismatch %.4f (%d, illegit %d) both %d depth_max %.3g beyond_k %d material %.4f\n",
+              other.name, id.c_str(), frac, mismatch, illegit, both, depth_max, beyond_k, mat);
   EXPECT_EQ(illegit, 0);
   EXPECT_LE(frac, kMaxMismatchFraction) << "legitimate silhouette differences stay rare";
   EXPECT_EQ(depth_fail, 0);
@@ -149,6 +153,41 @@ INSTANTIATE_TEST_SUITE_P(Scenes, OrthoAgreement,
                                            "tests/data/vm/tanglecube.vm", "tests/data/vm/hi.vm",
                                            "tests/data/vm/quarter.vm"),
                          file_name);
+
+// The cpu renderer (its default, and each mode of cpu_modes()) against the
+// reference on a handful of paper scenes, with the same tolerances (its
+// traits are float's).
+using CpuCase = std::tuple<const Backend*, const char*>;
+class CpuAgreement : public ::testing::TestWithParam<CpuCase> {};
+
+TEST_P(CpuAgreement, CpuMatchesTheReference) {
+  const Backend& b = *std::get<0>(GetParam());
+  const std::string file = std::get<1>(GetParam());
+  Scene s = compile_example(file, "main");
+  ASSERT_NE(s.fn, nullptr);
+  const driver::SceneJob job = job_for(s, kSize);
+  expect_agreement(file, job, "cpu|" + file, b);
+}
+
+std::vector<const Backend*> cpu_and_modes() {
+  std::vector<const Backend*> v{&cpu_backend()};
+  for (const Backend* b : cpu_modes()) v.push_back(b);
+  return v;
+}
+
+std::string cpu_case_name(const ::testing::TestParamInfo<CpuCase>& p) {
+  std::string s = std::get<1>(p.param);
+  s = std::string(std::get<0>(p.param)->name) + "_" + s.substr(s.rfind('/') + 1);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+INSTANTIATE_TEST_SUITE_P(Modes, CpuAgreement,
+                         ::testing::Combine(::testing::ValuesIn(cpu_and_modes()),
+                                            ::testing::Values("examples/paper/fig7_tangle_sphere.csg",
+                                                              "examples/paper/fig2_cube_sphere_difference.csg",
+                                                              "examples/paper/fig5_sesc.csg")),
+                         cpu_case_name);
 
 }  // namespace
 }  // namespace csg::conformance

@@ -11,7 +11,7 @@ const std::vector<Backend>& backends() {
   static const std::vector<Backend> all = [] {
     std::vector<Backend> v;
     for (const driver::Renderer& r : driver::renderers())
-      v.push_back({&r, r.name, r.single_precision, r.unit_roundoff, r.trig_abs});
+      v.push_back({&r, r.name, r.single_precision, r.unit_roundoff, r.trig_abs, {}});
     return v;
   }();
   return all;
@@ -27,7 +27,7 @@ const Backend& named(const std::string& name) {
 
 Rendered Backend::render(const driver::SceneJob& job) const {
   std::ostringstream err;
-  auto frame = renderer->render(job, {}, err);
+  auto frame = renderer->render(job, options, err);
   if (!frame) {
     ADD_FAILURE() << name << ": " << err.str();
     return {};
@@ -37,6 +37,7 @@ Rendered Backend::render(const driver::SceneJob& job) const {
 
 const Backend& reference_backend() { return named("reference"); }
 const Backend& glsl_backend() { return named("glsl"); }
+const Backend& cpu_backend() { return named("cpu"); }
 
 const std::vector<const Backend*>& all_backends() {
   static const std::vector<const Backend*> all = [] {
@@ -47,9 +48,32 @@ const std::vector<const Backend*>& all_backends() {
   return all;
 }
 
+const std::vector<const Backend*>& cpu_modes() {
+  static const std::vector<Backend> modes = [] {
+    const Backend& cpu = named("cpu");
+    std::vector<Backend> v(4, cpu);
+    v[0].name = "cpu_double";
+    v[0].options.cpu_float = false;
+    v[1].name = "cpu_interp";
+    v[1].options.cpu_eval = driver::CpuEval::Interp;
+    v[2].name = "cpu_vm_specialize";
+    v[2].options.cpu_eval = driver::CpuEval::Vm;
+    v[2].options.cpu_specialize = true;
+    v[3].name = "cpu_no_cull";
+    v[3].options.cpu_region_cull = false;
+    return v;
+  }();
+  static const std::vector<const Backend*> all = [] {
+    std::vector<const Backend*> v;
+    for (const Backend& b : modes) v.push_back(&b);
+    return v;
+  }();
+  return all;
+}
+
 void require_available(const Backend& b) {
   std::string why;
-  ASSERT_TRUE(b.renderer->available({}, &why)) << b.name << ": " << why;
+  ASSERT_TRUE(b.renderer->available(b.options, &why)) << b.name << ": " << why;
 }
 
 const Rendered& cached_render(const Backend& b, const std::string& key, const driver::SceneJob& job) {

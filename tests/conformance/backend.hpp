@@ -27,13 +27,20 @@ struct Backend {
   double unit_roundoff;
   // Absolute error allowed on one sin/cos (docs/glsl-backend.md: 2^-11 on the GPU).
   double trig_abs;
+  // The renderer's switches (the registry's defaults unless a mode sets them).
+  driver::RendererOptions options{};
   // Fails the test (and gives an empty image) when the renderer reports an error.
   Rendered render(const driver::SceneJob& job) const;
 };
 
 const Backend& reference_backend();
 const Backend& glsl_backend();
+const Backend& cpu_backend();
 const std::vector<const Backend*>& all_backends();  // the registry, in its order
+// The cpu renderer's other evaluators and switches (double boxes, the
+// interpreter, the VM specialized, no region culling), with cpu's traits:
+// run on a few cases each, to keep CI cheap.
+const std::vector<const Backend*>& cpu_modes();
 
 // Fails the test (never skips) when the backend cannot run here.
 void require_available(const Backend& b);

@@ -12,6 +12,8 @@
 #include "compiler/driver/driver.hpp"
 #include "compiler/driver/renderers.hpp"
 #include "compiler/ir/interpreter_field.hpp"
+#include "runtime/render/core/ray_clip.hpp"
+#include "runtime/render/cpu/packet_caster.hpp"
 #include "runtime/render/cpu/render_cpu.hpp"
 
 namespace csg::render {
@@ -61,13 +63,51 @@ TEST(CpuRenderer, ThreadCountDoesNotChangeBits) {
   job.effects.shadows = true;
   job.effects.reflections = 1;
   job.effects.transparency = 0.3;
-  CpuOptions one;
-  one.threads = 1;
-  const image::Image ref = driver::render_with_cpu(job, one);
-  for (unsigned threads : {2u, 3u}) {
-    CpuOptions o;
-    o.threads = threads;
-    expect_same_bits(ref, driver::render_with_cpu(job, o), std::to_string(threads) + " threads");
+  for (bool float_boxes : {true, false}) {
+    CpuOptions one;
+    one.threads = 1;
+    one.float_boxes = float_boxes;
+    const image::Image ref = driver::render_with_cpu(job, one);
+    for (unsigned threads : {2u, 3u}) {
+      CpuOptions o = one;
+      o.threads = threads;
+      expect_same_bits(ref, driver::render_with_cpu(job, o),
+                       std::to_string(threads) + " threads, float boxes " + std::to_string(float_boxes));
+    }
+  }
+}
+
+TEST(CpuRenderer, FloatPacketsGiveTheHitsOfSingleRays) {
+  // Each lane's float box and the VM's 8-lane evaluation are per lane: a ray
+  // gets the same answer and the same evaluations in a packet of 8 as alone.
+  Compiled c = compile("examples/paper/fig7_tangle_sphere.csg");
+  ASSERT_NE(c.fn, nullptr);
+  const driver::SceneJob job = job_of(c, 32, 32);
+  const SceneDesc desc = ir::describe_scene(*c.compilation->module, *c.fn);
+  const CameraFrame frame = camera_frame(job.camera);
+  for (driver::CpuEval eval : {driver::CpuEval::Vm, driver::CpuEval::Interp}) {
+    const auto field = driver::cpu_field(job, eval);
+    cpu::PacketCaster packet(true), single(true);
+    std::vector<cpu::LaneRay> lanes;
+    for (int j = 0; j < job.height; ++j)
+      for (int i = 0; i < job.width; ++i) {
+        const Ray ray = primary_ray(frame, job.width, job.height, i, j);
+        if (auto span = clip_to_box(ray, desc.bounds_lo, desc.bounds_hi, 0))
+          lanes.push_back({ray, span->t0, span->t1, job.max_steps});
+      }
+    int hits = 0, differ = 0;
+    for (std::size_t g = 0; g + cpu::kLanes <= lanes.size(); g += cpu::kLanes) {
+      cpu::LaneResult out[cpu::kLanes];
+      packet.cast(*field, {&lanes[g], cpu::kLanes}, job.eps, {out, cpu::kLanes});
+      for (std::size_t k = 0; k < cpu::kLanes; ++k) {
+        cpu::LaneResult one;
+        single.cast(*field, {&lanes[g + k], 1}, job.eps, {&one, 1});
+        hits += one.hit;
+        if (one.hit != out[k].hit || one.t != out[k].t || one.evals != out[k].evals) ++differ;
+      }
+    }
+    EXPECT_GT(hits, 100);
+    EXPECT_EQ(differ, 0) << (eval == driver::CpuEval::Vm ? "vm" : "interp");
   }
 }
 
@@ -83,6 +123,7 @@ TEST(CpuRenderer, WithoutCullingIsTheReferenceBitForBit) {
       job.effects.shadows = true;
       CpuOptions o;
       o.region_cull = false;
+      o.float_boxes = false;
       CpuStats cs;
       RenderStats rs;
       const image::Image cpu = driver::render_with_cpu(job, o, &cs);
@@ -100,7 +141,9 @@ TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
   // within the band where the enclosure of an eps leaf holds 0 (tangle's
   // dependency problem: up to 40 eps at 48x48), but never past the
   // surface: never later than a 2^-24 reference by more than eps.
-  for (const char* path : kScenes) {
+  for (const char* path : kScenes)
+    for (bool float_boxes : {false, true}) {
+    const std::string what = std::string(path) + (float_boxes ? " float boxes" : " double boxes");
     Compiled c = compile(path);
     ASSERT_NE(c.fn, nullptr);
     driver::SceneJob job = job_of(c, 48, 48);
@@ -109,8 +152,10 @@ TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
     CpuStats cs, plain;
     const image::Image ref = driver::render_with_reference(job);
     const image::Image fine = driver::render_with_reference(fine_job);
-    const image::Image cpu = driver::render_with_cpu(job, {}, &cs);
-    CpuOptions off;
+    CpuOptions on;
+    on.float_boxes = float_boxes;
+    const image::Image cpu = driver::render_with_cpu(job, on, &cs);
+    CpuOptions off = on;
     off.region_cull = false;
     driver::render_with_cpu(job, off, &plain);
     int mask = 0, moved = 0, late = 0, hits = 0;
@@ -124,13 +169,13 @@ TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
       if (std::fabs(tc - tr) > 2 * job.eps + rounding) ++moved;
       if (fine.material[k] != image::kNoMaterial && tc > tf + job.eps + rounding) ++late;
     }
-    EXPECT_LE(mask, 2) << path;
-    EXPECT_EQ(late, 0) << path;
-    EXPECT_LE(moved, hits / 25) << path;  // measured: 16 of ~780 on tangle
-    EXPECT_EQ(cs.capped_primary, 0) << path;
+    EXPECT_LE(mask, 2) << what;
+    EXPECT_EQ(late, 0) << what;
+    EXPECT_LE(moved, hits / 25) << what;  // measured: 16 of ~780 on tangle
+    EXPECT_EQ(cs.capped_primary, 0) << what;
     // Whole regions proved empty: fewer per-ray evaluations than without.
-    EXPECT_GT(cs.regions_culled, 0) << path;
-    EXPECT_LT(cs.interval_evals, plain.interval_evals) << path;
+    EXPECT_GT(cs.regions_culled, 0) << what;
+    EXPECT_LT(cs.interval_evals, plain.interval_evals) << what;
   }
 }
 
@@ -162,7 +207,12 @@ class RegionCheckingField final : public Field {
       check({b.x[i].lo, b.x[i].hi}, {b.y[i].lo, b.y[i].hi}, {b.z[i].lo, b.z[i].hi});
     inner_->boxes(b, out);
   }
-  void boxes(BoxBatch<float> b, std::span<ia::Interval<float>> out) override { inner_->boxes(b, out); }
+  void boxes(BoxBatch<float> b, std::span<ia::Interval<float>> out) override {
+    // A float box belongs to the region narrowed outward to float.
+    for (std::size_t i = 0; i < b.size(); ++i)
+      check({b.x[i].lo, b.x[i].hi}, {b.y[i].lo, b.y[i].hi}, {b.z[i].lo, b.z[i].hi}, true);
+    inner_->boxes(b, out);
+  }
   void gradients(PointBatch<double> p, std::span<FieldGradient<double>> out) override { inner_->gradients(p, out); }
   void gradients(PointBatch<float> p, std::span<FieldGradient<float>> out) override { inner_->gradients(p, out); }
   void surface_points(PointBatch<double> p, std::span<double> out) override {
@@ -178,14 +228,17 @@ class RegionCheckingField final : public Field {
   struct Range {
     double lo, hi;
   };
-  void check(Range x, Range y, Range z) const {
+  void check(Range x, Range y, Range z, bool in_float = false) const {
     if (!has_region_) return;
     const Range r[3] = {x, y, z};
-    for (int k = 0; k < 3; ++k)
-      if (!(r[k].lo >= region_.lo[k] && r[k].hi <= region_.hi[k])) {
+    for (int k = 0; k < 3; ++k) {
+      const double lo = in_float ? double{ia::float_down(region_.lo[k])} : region_.lo[k];
+      const double hi = in_float ? double{ia::float_up(region_.hi[k])} : region_.hi[k];
+      if (!(r[k].lo >= lo && r[k].hi <= hi)) {
         ++*violations_;
         return;
       }
+    }
   }
   std::unique_ptr<Field> inner_;
   Region region_{};

@@ -54,6 +54,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
                  "cpu: the evaluator: interp (the interpreter), vm (the interval tape VM) or auto (vm where this "
                  "CPU runs it)")
       ->check(CLI::IsMember({"auto", "vm", "interp"}))->capture_default_str();
+  cmd.add_option("--precision", a.precision,
+                 "cpu: evaluate the field over float boxes (the tape VM's 8-lane path) or double boxes")
+      ->check(CLI::IsMember({"float", "double"}))->capture_default_str();
   add_sandbox_option(cmd, a.sandbox);
 }
 
@@ -63,6 +66,7 @@ driver::RendererOptions renderer_options(const RenderArgs& a) {
   o.threads = a.threads;
   o.cpu_region_cull = !a.no_region_cull;
   if (a.specialize != "auto") o.cpu_specialize = a.specialize == "on";
+  o.cpu_float = a.precision == "float";
   o.cpu_eval = a.eval == "vm" ? driver::CpuEval::Vm : a.eval == "auto" ? driver::CpuEval::Auto : driver::CpuEval::Interp;
   return o;
 }

@@ -24,4 +24,17 @@ std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double
   return Span{t0, t1};
 }
 
+SegmentBox segment_box(const Ray& ray, double a, double b) {
+  using I = ia::Interval<double>;
+  const I seg = I::of(a, b);
+  return {I::point(ray.origin.x) + seg * I::point(ray.dir.x), I::point(ray.origin.y) + seg * I::point(ray.dir.y),
+          I::point(ray.origin.z) + seg * I::point(ray.dir.z)};
+}
+
+ia::Interval<float> narrow_outward(ia::Interval<double> v) {
+  return ia::Interval<float>::of(ia::float_down(v.lo), ia::float_up(v.hi));
+}
+
+SegmentBoxF narrow_outward(const SegmentBox& b) { return {narrow_outward(b.x), narrow_outward(b.y), narrow_outward(b.z)}; }
+
 }  // namespace csg::render

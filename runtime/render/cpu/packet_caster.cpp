@@ -3,22 +3,21 @@
 #include <cmath>
 
 #include "csg/interval.hpp"
+#include "runtime/render/core/ray_clip.hpp"
 
 namespace csg::render::cpu {
 
 namespace {
 using I = ia::Interval<double>;
+using If = ia::Interval<float>;
 
-// The ray's coordinate over a segment: o + seg d, outward rounded.
-I coordinate(double o, double d, I seg) { return I::point(o) + seg * I::point(d); }
-
-bool may_hold_zero(I f) {
+template <class T> bool may_hold_zero(ia::Interval<T> f) {
   if (std::isnan(f.lo) || std::isnan(f.hi)) return true;  // NaN never drops
   return !f.is_empty() && f.contains_zero();
 }
 }  // namespace
 
-PacketCaster::PacketCaster() {
+PacketCaster::PacketCaster(bool float_boxes) : float_boxes_(float_boxes) {
   for (auto& s : stacks_) s.reserve(64);
 }
 
@@ -34,7 +33,9 @@ void PacketCaster::cast(Field& field, std::span<const LaneRay> rays, double eps,
     stacks_[k].clear();
     active[count++] = k;
   }
-  std::array<I, kLanes> bx, by, bz, f;
+  std::array<I, kLanes> bx, by, bz;
+  std::array<If, kLanes> fx, fy, fz;
+  std::array<bool, kLanes> maybe;
   while (count > 0) {
     // Lanes out of budget answer the cap before the next evaluation.
     std::size_t kept = 0;
@@ -50,22 +51,36 @@ void PacketCaster::cast(Field& field, std::span<const LaneRay> rays, double eps,
     }
     count = kept;
     if (count == 0) break;
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::size_t k = active[i];
-      const Ray& r = rays[k].ray;
-      const I seg = I::of(a[k], b[k]);
-      bx[i] = coordinate(r.origin.x, r.dir.x, seg);
-      by[i] = coordinate(r.origin.y, r.dir.y, seg);
-      bz[i] = coordinate(r.origin.z, r.dir.z, seg);
-    }
     const std::size_t m = count;
-    field.boxes(BoxBatch<double>{{bx.data(), m}, {by.data(), m}, {bz.data(), m}}, {f.data(), m});
+    if (float_boxes_) {
+      std::array<If, kLanes> f;
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t k = active[i];
+        const SegmentBoxF box = narrow_outward(segment_box(rays[k].ray, a[k], b[k]));
+        fx[i] = box.x;
+        fy[i] = box.y;
+        fz[i] = box.z;
+      }
+      field.boxes(BoxBatch<float>{{fx.data(), m}, {fy.data(), m}, {fz.data(), m}}, {f.data(), m});
+      for (std::size_t i = 0; i < m; ++i) maybe[i] = may_hold_zero(f[i]);
+    } else {
+      std::array<I, kLanes> f;
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t k = active[i];
+        const SegmentBox box = segment_box(rays[k].ray, a[k], b[k]);
+        bx[i] = box.x;
+        by[i] = box.y;
+        bz[i] = box.z;
+      }
+      field.boxes(BoxBatch<double>{{bx.data(), m}, {by.data(), m}, {bz.data(), m}}, {f.data(), m});
+      for (std::size_t i = 0; i < m; ++i) maybe[i] = may_hold_zero(f[i]);
+    }
     kept = 0;
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t k = active[i];
       ++out[k].evals;
       std::vector<double>& stack = stacks_[k];
-      if (!may_hold_zero(f[i])) {
+      if (!maybe[i]) {
         if (stack.empty()) continue;  // every segment dropped: a miss
         a[k] = b[k];
         b[k] = stack.back();

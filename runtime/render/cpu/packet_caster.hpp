@@ -2,6 +2,9 @@
 // Step 2 of the bisection (docs/rendering.md) for up to 8 rays in lockstep:
 // each step gathers the segment every working lane is on into one
 // Field::boxes call of up to 8 boxes, then advances each lane on its own.
+// Segment ends stay double; the boxes are double, or (float_boxes) the
+// double box narrowed outward to float: one 8-lane float call, the tape VM's
+// fast path.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -31,11 +34,12 @@ struct LaneResult {
 
 class PacketCaster {
  public:
-  PacketCaster();
+  explicit PacketCaster(bool float_boxes = false);
   // rays.size() <= kLanes == out.size().
   void cast(Field& field, std::span<const LaneRay> rays, double eps, std::span<LaneResult> out);
 
  private:
+  bool float_boxes_;
   std::array<std::vector<double>, kLanes> stacks_;  // far ends still to visit, per lane
 };
 

@@ -35,7 +35,10 @@ struct Shared {
 class Worker final : public SurfaceTracer {
  public:
   explicit Worker(const Shared& s)
-      : s_(s), field_(s.field->clone()), tiles_(*s.options, s.job->eps, s.job->max_steps, stats) {
+      : s_(s),
+        field_(s.field->clone()),
+        tiles_(*s.options, s.job->eps, s.job->max_steps, stats),
+        packet_(s.options->float_boxes) {
     field_->set_inputs(s.job->t, s.setup.params);
   }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The CPU ray caster (`--backend cpu`): docs/rendering.md over any Field, in
-// double precision, with tiles of pixels over a std::thread pool, rays in
+// The CPU ray caster (`--backend cpu`): docs/rendering.md over any Field,
+// segment ends in double, boxes in float or double (CpuOptions), with tiles of pixels over a std::thread pool, rays in
 // 8-lane packets and region culling: a tile's rays over a depth segment are
 // enclosed in one box, and the quadtree x depth subdivision of (tile,
 // segment) rejects empty space for many rays at once, near to far, each ray
@@ -19,6 +19,9 @@ struct CpuOptions {
   int tile = 16;            // tile side in pixels (the unit of work of a thread)
   bool region_cull = true;  // off: every ray bisects its whole span in 8-lane packets
   bool specialize = true;   // Field::specialize per region, carried down the subdivision
+  // The field over float boxes (each double segment box narrowed outward):
+  // the 8-lane float path of the tape VM. Off: double boxes, the reference's bits.
+  bool float_boxes = true;
 };
 
 struct CpuStats {

@@ -5,15 +5,14 @@
 #include <memory>
 
 #include "csg/interval.hpp"
+#include "runtime/render/core/ray_clip.hpp"
 
 namespace csg::render::cpu {
 
 namespace {
 using I = ia::Interval<double>;
 
-I coordinate(double o, double d, I seg) { return I::point(o) + seg * I::point(d); }
-
-bool may_hold_zero(I f) {
+template <class T> bool may_hold_zero(ia::Interval<T> f) {
   if (std::isnan(f.lo) || std::isnan(f.hi)) return true;  // NaN never drops
   return !f.is_empty() && f.contains_zero();
 }
@@ -24,7 +23,7 @@ bool live_in(const TileRay& r, double ta, double tb) { return r.in_bounds && !r.
 
 TileCaster::TileCaster(const CpuOptions& options, double eps, std::int64_t max_steps,
                        CpuStats& stats)
-    : options_(options), eps_(eps), max_steps_(max_steps), stats_(stats) {}
+    : options_(options), eps_(eps), max_steps_(max_steps), stats_(stats), packets_(options.float_boxes) {}
 
 void TileCaster::cast(Field& field, std::vector<TileRay>& rays, int w, int h) {
   rays_ = &rays;
@@ -67,11 +66,11 @@ void TileCaster::node(Field& field, int x0, int y0, int w, int h, double ta, dou
       const TileRay& r = rays[static_cast<std::size_t>(y * width_ + x)];
       if (!live_in(r, ta, tb)) continue;
       ++live;
-      const I seg = I::of(std::max(ta, r.t0), std::min(tb, r.t1));
-      const double o[3] = {r.ray.origin.x, r.ray.origin.y, r.ray.origin.z};
+      const SegmentBox box = segment_box(r.ray, std::max(ta, r.t0), std::min(tb, r.t1));
+      const I c3[3] = {box.x, box.y, box.z};
       const double d[3] = {r.ray.dir.x, r.ray.dir.y, r.ray.dir.z};
       for (int k = 0; k < 3; ++k) {
-        const I c = coordinate(o[k], d[k], seg);
+        const I c = c3[k];
         lo[k] = std::min(lo[k], c.lo);
         hi[k] = std::max(hi[k], c.hi);
         dlo[k] = std::min(dlo[k], d[k]);
@@ -80,7 +79,15 @@ void TileCaster::node(Field& field, int x0, int y0, int w, int h, double ta, dou
     }
   if (live == 0) return;
   ++stats_.region_evals;
-  if (!may_hold_zero(field.box(I::of(lo[0], hi[0]), I::of(lo[1], hi[1]), I::of(lo[2], hi[2])))) {
+  const SegmentBox node_box{I::of(lo[0], hi[0]), I::of(lo[1], hi[1]), I::of(lo[2], hi[2])};
+  bool maybe;
+  if (options_.float_boxes) {
+    const SegmentBoxF fb = narrow_outward(node_box);
+    maybe = may_hold_zero(field.box(fb.x, fb.y, fb.z));
+  } else {
+    maybe = may_hold_zero(field.box(node_box.x, node_box.y, node_box.z));
+  }
+  if (!maybe) {
     ++stats_.regions_culled;
     return;
   }
