@@ -196,8 +196,8 @@ const std::vector<Renderer>& renderers() {
   static const std::vector<Renderer> all{
       {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame},
       {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
-      // Float traits: the default --precision float evaluates float boxes (sound
-      // intervals, no trig error); double mode is tighter, within the same tolerances.
+      // Float traits: --precision float evaluates float boxes (sound intervals,
+      // no trig error); double, the default, is tighter, within the same tolerances.
       {"cpu", "CPU: threads, 8-ray packets, region culling, float or double boxes (--precision)", true, 0x1p-24, 0,
        reference_available, cpu_frame},
   };

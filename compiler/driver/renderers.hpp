@@ -38,8 +38,9 @@ struct RendererOptions {
   // The interpreter by default: the renderer bisects in double, where the VM
   // runs one box at a time and measured no faster (docs/performance.md).
   CpuEval cpu_eval = CpuEval::Interp;
-  // cpu: the field over float boxes (false: double boxes, the reference's bits).
-  bool cpu_float = true;
+  // cpu: the field over float boxes (false: double boxes, the reference's
+  // bits). Off by default: float measured no faster yet (docs/performance.md).
+  bool cpu_float = false;
 };
 
 // One frame and its costs.

@@ -35,6 +35,28 @@ ia::Interval8f gather(std::span<const ia::Interval<float>> v, std::size_t start,
   }
   return ia::Interval8f::load(lo, hi);
 }
+
+// The per-lane (libm-based) ops on a short pass: only the first `count`
+// lanes are computed; the rest repeat the last one, as every value of the
+// pass does (its lanes past count repeat the last box). The same bits as the
+// full 8-lane op at a fraction of the cost (a renderer's packets are often
+// part full, its region boxes one box).
+template <class F> ia::Interval8f per_lane(std::size_t count, ia::Interval8f x, ia::Interval8f y, F f) {
+  float l[kLanes], h[kLanes], m[kLanes], n[kLanes];
+  x.store(l, h);
+  y.store(m, n);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kLanes); ++i) {
+    if (i < count) {
+      const ia::Intervalf r = f(ia::Intervalf{l[i], h[i]}, ia::Intervalf{m[i], n[i]});
+      l[i] = r.lo;
+      h[i] = r.hi;
+    } else {
+      l[i] = l[count - 1];
+      h[i] = h[count - 1];
+    }
+  }
+  return ia::Interval8f::load(l, h);
+}
 }  // namespace
 
 void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Interval<float>> out,
@@ -52,6 +74,7 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
     const I8 x = gather(bb.x, start, count), y = gather(bb.y, start, count), z = gather(bb.z, start, count);
+    const bool full = count == static_cast<std::size_t>(kLanes);
     for (const Instr& in : tape.instrs) {
       const I8& a = v[in.a];
       const I8& b = v[in.b];
@@ -78,23 +101,27 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
         case ir::Op::Neg: r = ia::neg(a); break;
         case ir::Op::Recip: r = ia::recip(a); break;
         case ir::Op::Sqr: r = ia::sqr(a); break;
-        case ir::Op::Pown: r = ia::pown(a, static_cast<long>(in.iimm)); break;
-        case ir::Op::Pow: r = ia::pow(a, b); break;
+        case ir::Op::Pown: {
+          const long e = static_cast<long>(in.iimm);
+          r = full ? ia::pown(a, e) : per_lane(count, a, a, [e](ia::Intervalf u, ia::Intervalf) { return ia::pown(u, e); });
+          break;
+        }
+        case ir::Op::Pow: r = full ? ia::pow(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::pow(u, w); }); break;
         case ir::Op::Sqrt: r = ia::sqrt(a); break;
-        case ir::Op::Cbrt: r = ia::cbrt(a); break;
-        case ir::Op::Exp: r = ia::exp(a); break;
-        case ir::Op::Log: r = ia::log(a); break;
-        case ir::Op::Sin: r = ia::sin(a); break;
-        case ir::Op::Cos: r = ia::cos(a); break;
-        case ir::Op::Tan: r = ia::tan(a); break;
-        case ir::Op::Atan2: r = ia::atan2(a, b); break;
+        case ir::Op::Cbrt: r = full ? ia::cbrt(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::cbrt(u); }); break;
+        case ir::Op::Exp: r = full ? ia::exp(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::exp(u); }); break;
+        case ir::Op::Log: r = full ? ia::log(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::log(u); }); break;
+        case ir::Op::Sin: r = full ? ia::sin(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::sin(u); }); break;
+        case ir::Op::Cos: r = full ? ia::cos(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::cos(u); }); break;
+        case ir::Op::Tan: r = full ? ia::tan(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::tan(u); }); break;
+        case ir::Op::Atan2: r = full ? ia::atan2(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::atan2(u, w); }); break;
         case ir::Op::Abs: r = ia::abs(a); break;
-        case ir::Op::Sign: r = ia::sign(a); break;
+        case ir::Op::Sign: r = full ? ia::sign(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::sign(u); }); break;
         case ir::Op::Min: r = ia::min(a, b); break;
         case ir::Op::Max: r = ia::max(a, b); break;
         case ir::Op::Floor: r = ia::floor(a); break;
-        case ir::Op::Fract: r = ia::fract(a); break;
-        case ir::Op::Mod: r = ia::mod(a, b); break;
+        case ir::Op::Fract: r = full ? ia::fract(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::fract(u); }); break;
+        case ir::Op::Mod: r = full ? ia::mod(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::mod(u, w); }); break;
         case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
         case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
         case ir::Op::Lt: rb = ia::lt(a, b); break;

@@ -52,15 +52,15 @@ const std::vector<const Backend*>& cpu_modes() {
   static const std::vector<Backend> modes = [] {
     const Backend& cpu = named("cpu");
     std::vector<Backend> v(4, cpu);
-    v[0].name = "cpu_double";
-    v[0].options.cpu_float = false;
-    v[1].name = "cpu_interp";
+    v[0].name = "cpu_float";
+    v[1].name = "cpu_interp_float";
     v[1].options.cpu_eval = driver::CpuEval::Interp;
-    v[2].name = "cpu_vm_specialize";
+    v[2].name = "cpu_vm_specialize_float";
     v[2].options.cpu_eval = driver::CpuEval::Vm;
     v[2].options.cpu_specialize = true;
-    v[3].name = "cpu_no_cull";
+    v[3].name = "cpu_no_cull_float";
     v[3].options.cpu_region_cull = false;
+    for (Backend& b : v) b.options.cpu_float = true;
     return v;
   }();
   static const std::vector<const Backend*> all = [] {

@@ -37,9 +37,9 @@ const Backend& reference_backend();
 const Backend& glsl_backend();
 const Backend& cpu_backend();
 const std::vector<const Backend*>& all_backends();  // the registry, in its order
-// The cpu renderer's other evaluators and switches (double boxes, the
-// interpreter, the VM specialized, no region culling), with cpu's traits:
-// run on a few cases each, to keep CI cheap.
+// The cpu renderer in float boxes (--precision float) with its evaluators
+// and switches (the default evaluator, the interpreter, the VM specialized,
+// no region culling), with cpu's traits: run on a few cases each (CI cost).
 const std::vector<const Backend*>& cpu_modes();
 
 // Fails the test (never skips) when the backend cannot run here.

@@ -14,7 +14,7 @@ struct RenderArgs : driver::RenderRequest {
   bool no_region_cull = false;
   std::string eval = "interp";       // cpu: interp, vm or auto
   std::string specialize = "auto";  // cpu: on, off, or auto (the evaluator's choice)
-  std::string precision = "float";  // cpu: the boxes the field is evaluated over, float or double
+  std::string precision = "double";  // cpu: the boxes the field is evaluated over, float or double
 };
 
 // What the renderer takes from the flags (gl_session left null).

@@ -21,7 +21,7 @@ struct CpuOptions {
   bool specialize = true;   // Field::specialize per region, carried down the subdivision
   // The field over float boxes (each double segment box narrowed outward):
   // the 8-lane float path of the tape VM. Off: double boxes, the reference's bits.
-  bool float_boxes = true;
+  bool float_boxes = false;
 };
 
 struct CpuStats {
