@@ -41,6 +41,9 @@ struct RendererOptions {
   CpuEval cpu_eval = CpuEval::Interp;
   // embree: primary rays in 8-ray packets (rtcIntersect8), else one at a time.
   bool embree_packets = true;
+  // cpu: the field over float boxes (false: double boxes, the reference's
+  // bits). Off by default: float measured no faster yet (docs/performance.md).
+  bool cpu_float = false;
 };
 
 // One frame and its costs.

@@ -27,6 +27,8 @@ struct Backend {
   double unit_roundoff;
   // Absolute error allowed on one sin/cos (docs/glsl-backend.md: 2^-11 on the GPU).
   double trig_abs;
+  // The renderer's switches (the registry's defaults unless a mode sets them).
+  driver::RendererOptions options{};
   // Fails the test (and gives an empty image) when the renderer reports an error.
   Rendered render(const driver::SceneJob& job) const;
 };
@@ -37,7 +39,12 @@ const Backend& embree_backend();
 // The renderer the others are held against (cases 2, 5, 6): embree, itself
 // held bit for bit to the interpreter's reference renderer (case 2).
 const Backend& oracle_backend();
+const Backend& cpu_backend();
 const std::vector<const Backend*>& all_backends();  // the registry, in its order
+// The cpu renderer in float boxes (--precision float) with its evaluators
+// and switches (the default evaluator, the interpreter, the VM specialized,
+// no region culling), with cpu's traits: run on a few cases each (CI cost).
+const std::vector<const Backend*>& cpu_modes();
 
 // Fails the test (never skips) when the backend cannot run here.
 void require_available(const Backend& b);
