@@ -105,6 +105,15 @@ void Vm::boxes(const Tape& tape, render::BoxBatch<T> bb, std::span<ia::Interval<
         case ir::Op::Mod: r = ia::mod(a, b); break;
         case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
         case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
+        case ir::Op::Asin: r = ia::asin(a); break;
+        case ir::Op::Acos: r = ia::acos(a); break;
+        case ir::Op::Atan: r = ia::atan(a); break;
+        case ir::Op::Sinh: r = ia::sinh(a); break;
+        case ir::Op::Cosh: r = ia::cosh(a); break;
+        case ir::Op::Tanh: r = ia::tanh(a); break;
+        case ir::Op::Ceil: r = ia::ceil(a); break;
+        case ir::Op::Trunc: r = ia::trunc(a); break;
+        case ir::Op::Log10: r = ia::log10(a); break;
         case ir::Op::Lt: rb = ia::lt(a, b); break;
         case ir::Op::Le: rb = ia::le(a, b); break;
         case ir::Op::Gt: rb = ia::gt(a, b); break;

@@ -123,6 +123,15 @@ void Vm::gradients(const Tape& tape, render::PointBatch<T> pb, std::span<render:
                   s::smooth_union(a.v, b.v, c.v));
           break;
         }
+        case ir::Op::Asin: r = scale(a, T(1) / std::sqrt(T(1) - a.v * a.v), std::asin(a.v)); break;
+        case ir::Op::Acos: r = scale(a, T(-1) / std::sqrt(T(1) - a.v * a.v), std::acos(a.v)); break;
+        case ir::Op::Atan: r = scale(a, T(1) / (T(1) + a.v * a.v), std::atan(a.v)); break;
+        case ir::Op::Sinh: r = scale(a, std::cosh(a.v), std::sinh(a.v)); break;
+        case ir::Op::Cosh: r = scale(a, std::sinh(a.v), std::cosh(a.v)); break;
+        case ir::Op::Tanh: r = scale(a, T(1) - std::tanh(a.v) * std::tanh(a.v), std::tanh(a.v)); break;
+        case ir::Op::Ceil: r = konst(std::ceil(a.v)); break;
+        case ir::Op::Trunc: r = konst(std::trunc(a.v)); break;
+        case ir::Op::Log10: r = scale(a, T(1) / (a.v * T(2.30258509299404568402)), std::log10(a.v)); break;
       }
       v[st.out] = r;
     }

@@ -60,6 +60,15 @@ void run_block(const Tape& tape, T* slots, const T (&x)[kLanes], const T (&y)[kL
       case ir::Op::Mod: CSG_LANES(s::mod(a[l], b[l]));
       case ir::Op::RUnion: CSG_LANES(s::r_union(a[l], b[l], c[l]));
       case ir::Op::SmoothUnion: CSG_LANES(s::smooth_union(a[l], b[l], c[l]));
+      case ir::Op::Asin: CSG_LANES(std::asin(a[l]));
+      case ir::Op::Acos: CSG_LANES(std::acos(a[l]));
+      case ir::Op::Atan: CSG_LANES(std::atan(a[l]));
+      case ir::Op::Sinh: CSG_LANES(std::sinh(a[l]));
+      case ir::Op::Cosh: CSG_LANES(std::cosh(a[l]));
+      case ir::Op::Tanh: CSG_LANES(std::tanh(a[l]));
+      case ir::Op::Ceil: CSG_LANES(std::ceil(a[l]));
+      case ir::Op::Trunc: CSG_LANES(std::trunc(a[l]));
+      case ir::Op::Log10: CSG_LANES(std::log10(a[l]));
       case ir::Op::Lt: CSG_LANES(truth<T>(a[l] < b[l]));
       case ir::Op::Le: CSG_LANES(truth<T>(a[l] <= b[l]));
       case ir::Op::Gt: CSG_LANES(truth<T>(a[l] > b[l]));

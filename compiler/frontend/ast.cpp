@@ -75,6 +75,7 @@ const char* binary_op_spelling(BinaryOp op) {
     case BinaryOp::In: return "in";
     case BinaryOp::And: return "and";
     case BinaryOp::Or: return "or";
+    case BinaryOp::Xor: return "xor";
     case BinaryOp::Union: return "|";
     case BinaryOp::Intersect: return "&";
     case BinaryOp::Difference: return "\\";

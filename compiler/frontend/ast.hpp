@@ -26,6 +26,7 @@ enum class BinaryOp : unsigned char {
   Add, Sub, Mul, Div, Pow,          // arithmetic
   Lt, Le, Gt, Ge, Eq, Ne, In,       // comparisons; `a in F` is the level set F = a
   And, Or,                          // logic
+  Xor,                              // logic: exactly one of two conditions
   Union, Intersect, Difference,     // | & '\'
 };
 const char* unary_op_spelling(UnaryOp op);    // "-", "not"

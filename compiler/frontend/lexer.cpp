@@ -29,6 +29,7 @@ const char* token_kind_spelling(TokenKind kind) {
     case TokenKind::KwElse: return "else";
     case TokenKind::KwAnd: return "and";
     case TokenKind::KwOr: return "or";
+    case TokenKind::KwXor: return "xor";
     case TokenKind::KwNot: return "not";
     case TokenKind::KwTrue: return "true";
     case TokenKind::KwFalse: return "false";
@@ -294,7 +295,7 @@ class Lexer::Impl {
         {"in", TokenKind::KwIn},         {"if", TokenKind::KwIf},       {"then", TokenKind::KwThen},
         {"else", TokenKind::KwElse},     {"and", TokenKind::KwAnd},     {"or", TokenKind::KwOr},
         {"not", TokenKind::KwNot},       {"true", TokenKind::KwTrue},   {"false", TokenKind::KwFalse},
-        {"bounds", TokenKind::KwBounds}, {"for", TokenKind::KwFor},
+        {"bounds", TokenKind::KwBounds}, {"for", TokenKind::KwFor},     {"xor", TokenKind::KwXor},
     };
     for (const Kw& k : kKeywords) {
       if (k.text == w) return k.kind;

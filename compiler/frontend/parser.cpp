@@ -206,6 +206,7 @@ class Parser {
       case TokenKind::Eof: case TokenKind::Error: case TokenKind::Ident: case TokenKind::Number:
       case TokenKind::String: case TokenKind::KwShape: case TokenKind::KwIn: case TokenKind::KwIf:
       case TokenKind::KwThen: case TokenKind::KwElse: case TokenKind::KwAnd: case TokenKind::KwOr:
+      case TokenKind::KwXor:
       case TokenKind::KwNot: case TokenKind::KwTrue: case TokenKind::KwFalse: case TokenKind::KwBounds:
       case TokenKind::LParen: case TokenKind::RParen: case TokenKind::LBrace: case TokenKind::RBrace:
       case TokenKind::LBracket: case TokenKind::RBracket: case TokenKind::Comma: case TokenKind::Semi:
@@ -403,7 +404,8 @@ class Parser {
     TokenKind k = tok().kind;
     struct Entry { int level; TokenKind kind; BinaryOp op; };
     static constexpr Entry kOps[] = {
-        {0, TokenKind::KwOr, BinaryOp::Or},        {1, TokenKind::KwAnd, BinaryOp::And},
+        {0, TokenKind::KwOr, BinaryOp::Or},        {0, TokenKind::KwXor, BinaryOp::Xor},
+        {1, TokenKind::KwAnd, BinaryOp::And},
         {2, TokenKind::Pipe, BinaryOp::Union},     {3, TokenKind::Amp, BinaryOp::Intersect},
         {4, TokenKind::Backslash, BinaryOp::Difference}, {5, TokenKind::Plus, BinaryOp::Add},
         {5, TokenKind::Minus, BinaryOp::Sub},      {6, TokenKind::Star, BinaryOp::Mul},
@@ -467,6 +469,7 @@ class Parser {
       case TokenKind::String: case TokenKind::KwImport: case TokenKind::KwParam: case TokenKind::KwLet:
       case TokenKind::KwFn: case TokenKind::KwScene: case TokenKind::KwShape: case TokenKind::KwIf:
       case TokenKind::KwThen: case TokenKind::KwElse: case TokenKind::KwAnd: case TokenKind::KwOr:
+      case TokenKind::KwXor:
       case TokenKind::KwNot: case TokenKind::KwTrue: case TokenKind::KwFalse: case TokenKind::KwBounds:
       case TokenKind::LParen: case TokenKind::RParen: case TokenKind::LBrace: case TokenKind::RBrace:
       case TokenKind::LBracket: case TokenKind::RBracket: case TokenKind::Comma: case TokenKind::Semi:
@@ -635,7 +638,8 @@ class Parser {
       case TokenKind::Eof: case TokenKind::Error: case TokenKind::String: case TokenKind::KwImport:
       case TokenKind::KwParam: case TokenKind::KwLet: case TokenKind::KwFn: case TokenKind::KwScene:
       case TokenKind::KwIn: case TokenKind::KwThen: case TokenKind::KwElse: case TokenKind::KwAnd:
-      case TokenKind::KwOr: case TokenKind::KwNot: case TokenKind::KwBounds: case TokenKind::RParen:
+      case TokenKind::KwOr: case TokenKind::KwXor: case TokenKind::KwNot: case TokenKind::KwBounds:
+      case TokenKind::RParen:
       case TokenKind::RBrace: case TokenKind::RBracket: case TokenKind::Comma:
       case TokenKind::Semi: case TokenKind::Colon: case TokenKind::Dot: case TokenKind::Arrow:
       case TokenKind::Assign: case TokenKind::Plus: case TokenKind::Minus: case TokenKind::Star:

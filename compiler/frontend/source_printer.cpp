@@ -13,7 +13,7 @@ enum Prec : int {
 
 Prec binary_prec(BinaryOp op) {
   switch (op) {
-    case BinaryOp::Or: return kOr;
+    case BinaryOp::Or: case BinaryOp::Xor: return kOr;
     case BinaryOp::And: return kAnd;
     case BinaryOp::Lt: case BinaryOp::Le: case BinaryOp::Gt: case BinaryOp::Ge:
     case BinaryOp::Eq: case BinaryOp::Ne: case BinaryOp::In:

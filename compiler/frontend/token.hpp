@@ -14,7 +14,7 @@ enum class TokenKind : unsigned char {
   Ident, Number, String,
   // keywords
   KwImport, KwParam, KwLet, KwFn, KwScene, KwShape, KwIn, KwIf, KwThen, KwElse,
-  KwAnd, KwOr, KwNot, KwTrue, KwFalse, KwBounds, KwFor,
+  KwAnd, KwOr, KwXor, KwNot, KwTrue, KwFalse, KwBounds, KwFor,
   // punctuation
   LParen, RParen, LBrace, RBrace, LBracket, RBracket, Comma, Semi, Colon, Dot, Arrow,
   Assign, Plus, Minus, Star, Slash, Caret, Lt, Le, Gt, Ge, EqEq, Ne, Pipe, Amp, Backslash,

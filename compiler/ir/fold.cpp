@@ -44,6 +44,15 @@ std::optional<double> near_value(Op op, double a, double b, double c, std::int64
     case Op::Mod: return s::mod(a, b);
     case Op::RUnion: return s::r_union(a, b, c);
     case Op::SmoothUnion: return s::smooth_union(a, b, c);
+    case Op::Asin: return std::asin(a);
+    case Op::Acos: return std::acos(a);
+    case Op::Atan: return std::atan(a);
+    case Op::Sinh: return std::sinh(a);
+    case Op::Cosh: return std::cosh(a);
+    case Op::Tanh: return std::tanh(a);
+    case Op::Ceil: return std::ceil(a);
+    case Op::Trunc: return std::trunc(a);
+    case Op::Log10: return std::log10(a);
   }
   return std::nullopt;
 }
@@ -155,6 +164,8 @@ std::optional<Intervald> tight_value(Op op, const ConstValue& a, const ConstValu
     case Op::Pow: case Op::Cbrt: case Op::Exp: case Op::Log: case Op::Sin:
     case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Mod:
     case Op::RUnion: case Op::SmoothUnion:  // the library's monotone enclosure
+    case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh: case Op::Tanh:
+    case Op::Ceil: case Op::Trunc: case Op::Log10:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
     case Op::BConst: case Op::And: case Op::Or: case Op::Not: case Op::Select:
       return std::nullopt;

@@ -115,6 +115,15 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
       case Op::Select: r = a != 0 ? b : c; break;
       case Op::RUnion: r = scalar::r_union(a, b, c); break;
       case Op::SmoothUnion: r = scalar::smooth_union(a, b, c); break;
+      case Op::Asin: r = std::asin(a); break;
+      case Op::Acos: r = std::acos(a); break;
+      case Op::Atan: r = std::atan(a); break;
+      case Op::Sinh: r = std::sinh(a); break;
+      case Op::Cosh: r = std::cosh(a); break;
+      case Op::Tanh: r = std::tanh(a); break;
+      case Op::Ceil: r = std::ceil(a); break;
+      case Op::Trunc: r = std::trunc(a); break;
+      case Op::Log10: r = std::log10(a); break;
     }
     v[i] = r;
   }
@@ -240,6 +249,15 @@ Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
                 scalar::smooth_union(a.v, b.v, c.v));
         break;
       }
+      case Op::Asin: r = scale(a, T(1) / std::sqrt(T(1) - a.v * a.v), std::asin(a.v)); break;
+      case Op::Acos: r = scale(a, T(-1) / std::sqrt(T(1) - a.v * a.v), std::acos(a.v)); break;
+      case Op::Atan: r = scale(a, T(1) / (T(1) + a.v * a.v), std::atan(a.v)); break;
+      case Op::Sinh: r = scale(a, std::cosh(a.v), std::sinh(a.v)); break;
+      case Op::Cosh: r = scale(a, std::sinh(a.v), std::cosh(a.v)); break;
+      case Op::Tanh: r = scale(a, T(1) - std::tanh(a.v) * std::tanh(a.v), std::tanh(a.v)); break;
+      case Op::Ceil: r = konst(std::ceil(a.v)); break;
+      case Op::Trunc: r = konst(std::trunc(a.v)); break;
+      case Op::Log10: r = scale(a, T(1) / (a.v * T(2.30258509299404568402)), std::log10(a.v)); break;
     }
     v[i] = r;
   }
@@ -313,6 +331,15 @@ typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<
       case Op::Select: r = ia::select(p, b, c); break;
       case Op::RUnion: r = ia::r_union(a, b, c); break;
       case Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
+      case Op::Asin: r = ia::asin(a); break;
+      case Op::Acos: r = ia::acos(a); break;
+      case Op::Atan: r = ia::atan(a); break;
+      case Op::Sinh: r = ia::sinh(a); break;
+      case Op::Cosh: r = ia::cosh(a); break;
+      case Op::Tanh: r = ia::tanh(a); break;
+      case Op::Ceil: r = ia::ceil(a); break;
+      case Op::Trunc: r = ia::trunc(a); break;
+      case Op::Log10: r = ia::log10(a); break;
     }
     v[i] = r;
     bv[i] = rb;

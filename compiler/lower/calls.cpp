@@ -102,6 +102,15 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
     case Builtin::Sign: return unary(Op::Sign);
     case Builtin::Floor: return unary(Op::Floor);
     case Builtin::Fract: return unary(Op::Fract);
+    case Builtin::Asin: return unary(Op::Asin);
+    case Builtin::Acos: return unary(Op::Acos);
+    case Builtin::Atan: return unary(Op::Atan);
+    case Builtin::Sinh: return unary(Op::Sinh);
+    case Builtin::Cosh: return unary(Op::Cosh);
+    case Builtin::Tanh: return unary(Op::Tanh);
+    case Builtin::Ceil: return unary(Op::Ceil);
+    case Builtin::Trunc: return unary(Op::Trunc);
+    case Builtin::Log10: return unary(Op::Log10);
     case Builtin::Atan2: return binary(Op::Atan2);
     case Builtin::Pow: return binary(Op::Pow);
     case Builtin::Mod: return binary(Op::Mod);

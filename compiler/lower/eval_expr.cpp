@@ -258,6 +258,21 @@ Value Lowerer::eval_binary(const fe::BinaryExpr& e, const Ctx& ctx) {
     }
     case fe::BinaryOp::And: return logic(CondNode::Kind::And);
     case fe::BinaryOp::Or: return logic(CondNode::Kind::Or);
+    case fe::BinaryOp::Xor: {
+      // (a or b) and not (a and b), each operand lowered once; exact over
+      // three-valued truths too (unknown when either side is).
+      CondNode any, both, neither_both, out;
+      any.kind = CondNode::Kind::Or;
+      both.kind = CondNode::Kind::And;
+      any.a = both.a = eval_cond(*e.lhs, ctx);
+      any.b = both.b = eval_cond(*e.rhs, ctx);
+      neither_both.kind = CondNode::Kind::Not;
+      neither_both.a = new_cond(both);
+      out.kind = CondNode::Kind::And;
+      out.a = new_cond(any);
+      out.b = new_cond(neither_both);
+      return Value::condition(new_cond(out));
+    }
     case fe::BinaryOp::Union: return csg(ShapeNode::Kind::Union);
     case fe::BinaryOp::Intersect: return csg(ShapeNode::Kind::Intersect);
     case fe::BinaryOp::Difference: return csg(ShapeNode::Kind::Difference);

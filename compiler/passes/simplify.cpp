@@ -18,7 +18,7 @@ constexpr std::int64_t kMaxExponent = std::int64_t{1} << 31;
 bool never_minus_zero(const ir::Instr& in) {
   switch (in.op) {
     case Op::Const: return !(in.imm == 0 && std::signbit(in.imm));
-    case Op::Abs: case Op::Sqr: case Op::Exp: case Op::Cos: return true;
+    case Op::Abs: case Op::Sqr: case Op::Exp: case Op::Cos: case Op::Cosh: case Op::Acos: return true;
     case Op::Pown: return in.iimm % 2 == 0;
     case Op::X: case Op::Y: case Op::Z: case Op::T: case Op::Param: case Op::Add: case Op::Sub:
     case Op::Mul: case Op::Div: case Op::Neg: case Op::Recip: case Op::Pow: case Op::Sqrt:
@@ -27,6 +27,8 @@ bool never_minus_zero(const ir::Instr& in) {
     case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne: case Op::BConst:
     case Op::And: case Op::Or: case Op::Not: case Op::Select:
     case Op::RUnion: case Op::SmoothUnion:  // -0 for a = b = -0
+    case Op::Asin: case Op::Atan: case Op::Sinh: case Op::Tanh: case Op::Ceil: case Op::Trunc:
+    case Op::Log10:
       return false;
   }
   return false;
@@ -168,6 +170,8 @@ bool simplify(ir::Function& fn) {
       case Op::Cos: case Op::Tan: case Op::Atan2: case Op::Sign: case Op::Floor: case Op::Fract:
       case Op::Mod: case Op::Le: case Op::Ge: case Op::Eq: case Op::Ne: case Op::BConst:
       case Op::RUnion: case Op::SmoothUnion:
+      case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh: case Op::Tanh:
+      case Op::Ceil: case Op::Trunc: case Op::Log10:
         hit = false;
         break;
     }

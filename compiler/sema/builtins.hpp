@@ -10,6 +10,7 @@ namespace csg::sema {
 enum class Builtin : unsigned char {
   // num -> num, componentwise on vectors
   Sqrt, Cbrt, Exp, Log, Sin, Cos, Tan, Abs, Sign, Floor, Fract,
+  Asin, Acos, Atan, Sinh, Cosh, Tanh, Ceil, Trunc, Log10,
   // (num, num) -> num, componentwise with broadcast
   Atan2, Pow, Mod,
   Min, Max, Clamp, Select,

@@ -150,6 +150,15 @@ Type Checker::check_builtin_types(fe::CallExpr& e, Builtin id, const std::vector
     case Builtin::Abs:
     case Builtin::Sign:
     case Builtin::Floor:
+    case Builtin::Asin:
+    case Builtin::Acos:
+    case Builtin::Atan:
+    case Builtin::Sinh:
+    case Builtin::Cosh:
+    case Builtin::Tanh:
+    case Builtin::Ceil:
+    case Builtin::Trunc:
+    case Builtin::Log10:
     case Builtin::Fract: return expect_numeric(arg(0), name);
     case Builtin::Atan2:
     case Builtin::Pow:

@@ -225,6 +225,19 @@ Type Checker::check_binary(fe::BinaryExpr& e) {
       ok = expect(*e.rhs, Type::Bool, op) && ok;
       return ok ? Type::Bool : Type::Error;
     }
+    case fe::BinaryOp::Xor: {
+      // a xor b = (a or b) and not (a and b): 'not' reaches both operands.
+      bool ok = expect(*e.lhs, Type::Bool, op);
+      ok = expect(*e.rhs, Type::Bool, op) && ok;
+      if (!ok) return Type::Error;
+      for (const fe::Expr* side : {e.lhs.get(), e.rhs.get()}) {
+        if (is_flippable(*side)) continue;
+        diags_.error(fe::DiagKind::InvalidCondition, side->span,
+                     "'xor' only applies to comparisons such as 'G < 0' or 'G > 0' (it negates them)");
+        ok = false;
+      }
+      return ok ? Type::Bool : Type::Error;
+    }
     case fe::BinaryOp::Union:
     case fe::BinaryOp::Intersect:
     case fe::BinaryOp::Difference: {

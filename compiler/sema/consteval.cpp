@@ -189,6 +189,8 @@ ConstResult ConstEvaluator::eval_binary(const fe::BinaryExpr& e) {
       return l.type == Type::Bool && r.type == Type::Bool ? known_bool(l.b && r.b) : unknown();
     case fe::BinaryOp::Or:
       return l.type == Type::Bool && r.type == Type::Bool ? known_bool(l.b || r.b) : unknown();
+    case fe::BinaryOp::Xor:
+      return l.type == Type::Bool && r.type == Type::Bool ? known_bool(l.b != r.b) : unknown();
     case fe::BinaryOp::Union:
     case fe::BinaryOp::Intersect:
     case fe::BinaryOp::Difference: return dynamic(e.span, "a shape is a field over the point");
@@ -226,6 +228,15 @@ ConstResult ConstEvaluator::eval_call(const fe::CallExpr& e) {
   switch (id) {
     case Builtin::Sqrt: return unary([](double v) { return std::sqrt(v); });
     case Builtin::Cbrt: return unary([](double v) { return std::cbrt(v); });
+    case Builtin::Asin: return unary([](double v) { return std::asin(v); });
+    case Builtin::Acos: return unary([](double v) { return std::acos(v); });
+    case Builtin::Atan: return unary([](double v) { return std::atan(v); });
+    case Builtin::Sinh: return unary([](double v) { return std::sinh(v); });
+    case Builtin::Cosh: return unary([](double v) { return std::cosh(v); });
+    case Builtin::Tanh: return unary([](double v) { return std::tanh(v); });
+    case Builtin::Ceil: return unary([](double v) { return std::ceil(v); });
+    case Builtin::Trunc: return unary([](double v) { return std::trunc(v); });
+    case Builtin::Log10: return unary([](double v) { return std::log10(v); });
     case Builtin::Exp: return unary([](double v) { return std::exp(v); });
     case Builtin::Log: return unary([](double v) { return std::log(v); });
     case Builtin::Sin: return unary([](double v) { return std::sin(v); });

@@ -194,6 +194,9 @@ const std::vector<OpSpec>& all_ops() {
       {"ile", Shape::Compare, false},   {"igt", Shape::Compare, false},   {"ige", Shape::Compare, false},
       {"ieq", Shape::Compare, false},   {"ine", Shape::Compare, false},   {"ray_axis", Shape::RayAxis, true},
       {"seg_end", Shape::SegEnd, false},  {"irunion", Shape::Blend, true},    {"ismoothunion", Shape::Blend, true},
+      {"iasin", Shape::Unary, true},    {"iacos", Shape::Unary, true},    {"iatan", Shape::Unary, true},
+      {"isinh", Shape::Unary, true},    {"icosh", Shape::Unary, true},    {"itanh", Shape::Unary, true},
+      {"iceil", Shape::Unary, false},   {"itrunc", Shape::Unary, false},  {"ilog10", Shape::Unary, true},
   };
   return ops;
 }

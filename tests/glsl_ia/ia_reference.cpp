@@ -49,6 +49,17 @@ long double ref_unary(const std::string& op, long double x) {
   if (op == "isin") return std::sin(x);
   if (op == "icos") return std::cos(x);
   if (op == "itan") return std::tan(x);
+  if (op == "iasin") return std::fabs(x) > 1 ? kNaN : std::asin(x);
+  if (op == "iacos") return std::fabs(x) > 1 ? kNaN : std::acos(x);
+  if (op == "iatan") return std::atan(x);
+  // sinhl and tanhl are off by an ulp near 0, where the prelude's bounds
+  // |sinh x| >= |x| >= |tanh x| are tight: the series there.
+  if (op == "isinh") return std::fabs(x) < 1e-3L ? x * (1 + x * x / 6 * (1 + x * x / 20)) : std::sinh(x);
+  if (op == "icosh") return std::cosh(x);
+  if (op == "itanh") return std::fabs(x) < 1e-3L ? x * (1 - x * x / 3 * (1 - x * x * 2 / 5)) : std::tanh(x);
+  if (op == "iceil") return std::ceil(x);
+  if (op == "itrunc") return std::trunc(x);
+  if (op == "ilog10") return x <= 0 ? kNaN : std::log10(x);
   throw std::invalid_argument("no unary reference for " + op);
 }
 
@@ -94,8 +105,9 @@ long double ref_ternary(const std::string& op, long double a, long double b, lon
 std::vector<long double> critical_values(const std::string& op, float lo, float hi) {
   std::vector<long double> v;
   const bool sin = op == "isin", cos = op == "icos", tan = op == "itan";
-  if (!sin && !cos && !tan) return v;
   const long double a = real_end(lo), b = real_end(hi);
+  if (op == "icosh" && a <= 0 && 0 <= b) v.push_back(1);  // the minimum, at 0
+  if (!sin && !cos && !tan) return v;
   if (b - a >= 2 * kPi) {  // a full period: the whole range
     v.push_back(-1);
     v.push_back(1);

@@ -143,7 +143,8 @@ void Emitter::includes(std::ostream& os) const {
   }
   os << "#include \"" << header_file_ << "\"\n\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n";
   os << "#include <limits>\n\n";
-  if (any_op(ops, {Op::Pown, Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt}))
+  if (any_op(ops, {Op::Pown, Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt,
+                   Op::Asin, Op::Acos, Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh, Op::Trunc, Op::Log10}))
     os << "#include \"csg/interval/elementary.hpp\"\n#include \"csg/interval/simd_elementary.hpp\"\n";
   os << "#include \"csg/dual.hpp\"\n#include \"csg/kernel_support.hpp\"\n#include \"csg/kernel_support8.hpp\"\n";
   if (any_op(ops, {Op::RUnion, Op::SmoothUnion}))

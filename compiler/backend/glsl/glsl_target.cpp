@@ -49,6 +49,15 @@ std::string point_pattern(const ir::Instr& in) {
     case Op::Mod: return "mod($0, $1)";
     case Op::RUnion: return "prunion($0, $1, $2)";
     case Op::SmoothUnion: return "psmoothunion($0, $1, $2)";
+    case Op::Asin: return "asin($0)";
+    case Op::Acos: return "acos($0)";
+    case Op::Atan: return "atan($0)";
+    case Op::Sinh: return "sinh($0)";
+    case Op::Cosh: return "cosh($0)";
+    case Op::Tanh: return "tanh($0)";
+    case Op::Ceil: return "ceil($0)";
+    case Op::Trunc: return "trunc($0)";
+    case Op::Log10: return "plog10($0)";
     case Op::BConst: return "$b";
     case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Neg: case Op::Sqr:
     case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
@@ -108,6 +117,15 @@ std::string interval_pattern(const ir::Instr& in) {
     case Op::Select: return "iselect($0, $1, $2)";
     case Op::RUnion: return "irunion($0, $1, $2)";
     case Op::SmoothUnion: return "ismoothunion($0, $1, $2)";
+    case Op::Asin: return "iasin($0)";
+    case Op::Acos: return "iacos($0)";
+    case Op::Atan: return "iatan($0)";
+    case Op::Sinh: return "isinh($0)";
+    case Op::Cosh: return "icosh($0)";
+    case Op::Tanh: return "itanh($0)";
+    case Op::Ceil: return "iceil($0)";
+    case Op::Trunc: return "itrunc($0)";
+    case Op::Log10: return "ilog10($0)";
   }
   internal_error("glsl: bad op");
 }

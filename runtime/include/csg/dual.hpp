@@ -114,6 +114,20 @@ template <class T> inline Dual<T> smooth_union(Dual<T> a, Dual<T> b, Dual<T> c) 
   return sum(sum(scale(a, h, T(0)), scale(b, T(1) - h, T(0)), T(0)), scale(c, -h * (T(1) - h), T(0)),
              point::smooth_union(a.v, b.v, c.v));
 }
+// The math builtins of issue 13, term for term as the interpreter's gradients.
+template <class T> inline Dual<T> asin(Dual<T> a) noexcept { return scale(a, T(1) / std::sqrt(T(1) - a.v * a.v), std::asin(a.v)); }
+template <class T> inline Dual<T> acos(Dual<T> a) noexcept { return scale(a, T(-1) / std::sqrt(T(1) - a.v * a.v), std::acos(a.v)); }
+template <class T> inline Dual<T> atan(Dual<T> a) noexcept { return scale(a, T(1) / (T(1) + a.v * a.v), std::atan(a.v)); }
+template <class T> inline Dual<T> sinh(Dual<T> a) noexcept { return scale(a, std::cosh(a.v), std::sinh(a.v)); }
+template <class T> inline Dual<T> cosh(Dual<T> a) noexcept { return scale(a, std::sinh(a.v), std::cosh(a.v)); }
+template <class T> inline Dual<T> tanh(Dual<T> a) noexcept {
+  return scale(a, T(1) - std::tanh(a.v) * std::tanh(a.v), std::tanh(a.v));
+}
+template <class T> inline Dual<T> ceil(Dual<T> a) noexcept { return konst(std::ceil(a.v)); }
+template <class T> inline Dual<T> trunc(Dual<T> a) noexcept { return konst(std::trunc(a.v)); }
+template <class T> inline Dual<T> log10(Dual<T> a) noexcept {
+  return scale(a, T(1) / (a.v * T(2.30258509299404568402)), std::log10(a.v));
+}
 template <class T> inline Dual<T> mod(Dual<T> a, Dual<T> b) noexcept {
   return sum(a, scale(b, -std::floor(a.v / b.v), T(0)), point::mod(a.v, b.v));
 }

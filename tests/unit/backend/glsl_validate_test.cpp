@@ -103,7 +103,17 @@ scene main {
   %46 = const 0
   %47 = const 1
   %48 = select %31, %46, %47
-  field %45
+  %49 = asin %29
+  %50 = acos %49
+  %51 = atan %50
+  %52 = sinh %51
+  %53 = cosh %52
+  %54 = tanh %53
+  %55 = ceil %54
+  %56 = trunc %55
+  %57 = log10 %56
+  %58 = add %45, %57
+  field %58
   material %48
 }
 )";
@@ -124,7 +134,8 @@ TEST(GlslValidate, EveryOpValidatesInEveryEffectCombination) {
     for (const char* fn : {"iadd(", "isub(", "imul(", "idiv(", "ineg(", "irecip(", "isqr(", "ipown_", "ipow(",
                            "isqrt(", "icbrt(", "iexp(", "ilog(", "isin(", "icos(", "itan(", "iatan2(", "iabs(",
                            "isign(", "imin(", "imax(", "ifloor(", "ifract(", "imod(", "ilt(", "ile(", "igt(",
-                           "ige(", "ieq(", "ine(", "tand(", "tor(", "tnot(", "iselect("})
+                           "ige(", "ieq(", "ine(", "tand(", "tor(", "tnot(", "iselect(", "iasin(", "iacos(",
+                           "iatan(", "isinh(", "icosh(", "itanh(", "iceil(", "itrunc(", "ilog10("})
       EXPECT_TRUE(contains(p.fragment, fn)) << fn;
   }
 }

@@ -51,6 +51,14 @@ template <class T> std::vector<std::pair<std::string, Bin<T>>> all_ops() {
   u("pown3", [](I<T> x) { return ia::pown(x, 3); });
   u("pown-4", [](I<T> x) { return ia::pown(x, -4); });
   u("pown500", [](I<T> x) { return ia::pown(x, 500); });
+  u("asin", [](I<T> x) { return ia::asin(x); });
+  u("acos", [](I<T> x) { return ia::acos(x); });
+  u("atan", [](I<T> x) { return ia::atan(x); });
+  u("sinh", [](I<T> x) { return ia::sinh(x); });
+  u("cosh", [](I<T> x) { return ia::cosh(x); });
+  u("tanh", [](I<T> x) { return ia::tanh(x); });
+  u("trunc", [](I<T> x) { return ia::trunc(x); });
+  u("log10", [](I<T> x) { return ia::log10(x); });
   return v;
 }
 
@@ -68,7 +76,8 @@ template <class T> I<T> sub_interval(Gen<T>& g, I<T> y) {
 // widening: a bound may poke out by 2 * CSG_IA_CBRT_ULPS double steps
 // (float: by one step after narrowing).
 template <class T> bool libm_based(const std::string& n) {
-  for (const char* m : {"pow", "atan2", "cbrt", "exp", "log", "sin", "cos", "tan"})
+  for (const char* m : {"pow", "atan2", "cbrt", "exp", "log", "sin", "cos", "tan", "asin", "acos", "atan",
+                        "sinh", "cosh", "tanh", "log10"})
     if (n == m) return true;
   return false;
 }

@@ -85,6 +85,14 @@ struct Ref {
     return r;
   }
   template <class H> static H sign(H v) { return v > 0 ? H(1) : (v < 0 ? H(-1) : H(0)); }
+  // libm's sinh and tanh are off by an ulp of H near 0, where the library's
+  // bounds |sinh x| >= |x| >= |tanh x| are tight: the series there.
+  template <class H> static H sinh(H v) {
+    return std::fabs(v) < H(1e-3) ? v * (1 + v * v / 6 * (1 + v * v / 20)) : std::sinh(v);
+  }
+  template <class H> static H tanh(H v) {
+    return std::fabs(v) < H(1e-3) ? v * (1 - v * v / 3 * (1 - v * v * 2 / 5)) : std::tanh(v);
+  }
 };
 
 #define CSG_IA_RANDOM_TEST(name, seed, check, op, ref)                                  \
@@ -122,6 +130,14 @@ CSG_IA_RANDOM_TEST(sign, 157, check_unary, U(ia::sign(x)), U(Ref::sign(x)))
 CSG_IA_RANDOM_TEST(floor, 163, check_unary, U(ia::floor(x)), U(std::floor(x)))
 CSG_IA_RANDOM_TEST(ceil, 167, check_unary, U(ia::ceil(x)), U(std::ceil(x)))
 CSG_IA_RANDOM_TEST(fract, 173, check_unary, U(ia::fract(x)), U(Ref::fract(x)))
+CSG_IA_RANDOM_TEST(asin, 179, check_unary, U(ia::asin(x)), U(std::asin(x)))
+CSG_IA_RANDOM_TEST(acos, 181, check_unary, U(ia::acos(x)), U(std::acos(x)))
+CSG_IA_RANDOM_TEST(atan, 191, check_unary, U(ia::atan(x)), U(std::atan(x)))
+CSG_IA_RANDOM_TEST(sinh, 193, check_unary, U(ia::sinh(x)), U(Ref::sinh(x)))
+CSG_IA_RANDOM_TEST(cosh, 197, check_unary, U(ia::cosh(x)), U(std::cosh(x)))
+CSG_IA_RANDOM_TEST(tanh, 199, check_unary, U(ia::tanh(x)), U(Ref::tanh(x)))
+CSG_IA_RANDOM_TEST(trunc, 211, check_unary, U(ia::trunc(x)), U(std::trunc(x)))
+CSG_IA_RANDOM_TEST(log10, 223, check_unary, U(ia::log10(x)), U(x <= 0 ? nan_of<decltype(x)>() : std::log10(x)))
 
 // pown over a spread of exponents, including 500 and negative ones.
 template <class T> void check_pown(std::uint64_t seed) {

@@ -42,6 +42,8 @@ const std::vector<Op>& ops() {
       CSG_IA_OP1("sin", ia::sin(x)), CSG_IA_OP1("cos", ia::cos(x)), CSG_IA_OP1("tan", ia::tan(x)),
       CSG_IA_OP1("cbrt", ia::cbrt(x)), CSG_IA_OP1("sign", ia::sign(x)), CSG_IA_OP1("fract", ia::fract(x)),
       CSG_IA_OP1("pown5", ia::pown(x, 5)), CSG_IA_OP1("pown-2", ia::pown(x, -2)),
+      CSG_IA_OP1("asin", ia::asin(x)), CSG_IA_OP1("acos", ia::acos(x)), CSG_IA_OP1("atan", ia::atan(x)), CSG_IA_OP1("sinh", ia::sinh(x)),
+      CSG_IA_OP1("cosh", ia::cosh(x)), CSG_IA_OP1("tanh", ia::tanh(x)), CSG_IA_OP1("trunc", ia::trunc(x)), CSG_IA_OP1("log10", ia::log10(x)),
   };
   return v;
 }

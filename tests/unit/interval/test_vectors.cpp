@@ -96,6 +96,14 @@ template <class T> std::map<std::string, Fn<T>> ops() {
   m["max"] = [=](V a) { return ia::max(x(a, 0), x(a, 1)); };
   m["floor"] = [=](V a) { return ia::floor(x(a, 0)); };
   m["ceil"] = [=](V a) { return ia::ceil(x(a, 0)); };
+  m["asin"] = [=](V a) { return ia::asin(x(a, 0)); };
+  m["acos"] = [=](V a) { return ia::acos(x(a, 0)); };
+  m["atan"] = [=](V a) { return ia::atan(x(a, 0)); };
+  m["sinh"] = [=](V a) { return ia::sinh(x(a, 0)); };
+  m["cosh"] = [=](V a) { return ia::cosh(x(a, 0)); };
+  m["tanh"] = [=](V a) { return ia::tanh(x(a, 0)); };
+  m["trunc"] = [=](V a) { return ia::trunc(x(a, 0)); };
+  m["log10"] = [=](V a) { return ia::log10(x(a, 0)); };
   m["intersection"] = [=](V a) { return ia::intersect(x(a, 0), x(a, 1)); };
   m["convexHull"] = [=](V a) { return ia::hull(x(a, 0), x(a, 1)); };
   return m;
@@ -173,7 +181,9 @@ const Expected kTight64 = {
     {"min", {19, 19}},    {"mul", {121, 85}},       {"neg", {14, 14}},         {"pos", {14, 14}},
     {"pow", {1428, 1106}}, {"pown", {174, 116}},    {"recip", {26, 19}},       {"sign", {18, 18}},
     {"sin", {55, 26}},    {"sqr", {16, 5}},         {"sqrt", {17, 6}},         {"sub", {36, 16}},
-    {"tan", {66, 46}}};
+    {"tan", {66, 46}},
+    {"asin", {23, 15}},   {"acos", {23, 9}},        {"atan", {15, 11}},        {"sinh", {16, 11}},
+    {"cosh", {16, 11}},   {"tanh", {16, 11}},       {"trunc", {25, 25}},       {"log10", {22, 10}}};
 const Expected kTight32 = {
     {"abs", {4, 4}},      {"add", {25, 15}},        {"atan2", {275, 191}},     {"ceil", {4, 4}},
     {"convexHull", {6, 6}}, {"cos", {12, 12}},      {"div", {343, 282}},       {"exp", {7, 7}},
@@ -181,7 +191,9 @@ const Expected kTight32 = {
     {"min", {19, 19}},    {"mul", {115, 81}},       {"neg", {14, 14}},         {"pos", {14, 14}},
     {"pow", {662, 649}},  {"pown", {97, 95}},       {"recip", {25, 19}},       {"sign", {18, 18}},
     {"sin", {12, 12}},    {"sqr", {10, 2}},         {"sqrt", {13, 4}},         {"sub", {25, 15}},
-    {"tan", {16, 16}}};
+    {"tan", {16, 16}},
+    {"asin", {17, 17}},   {"acos", {17, 17}},       {"atan", {11, 11}},        {"sinh", {11, 11}},
+    {"cosh", {11, 11}},   {"tanh", {11, 11}},       {"trunc", {4, 4}},         {"log10", {10, 10}}};
 
 template <class T> void run(const char* file, const char* title, const Expected& expected) {
   const std::string path = std::string(CSG_IA_VECTORS_DIR) + "/" + file;

@@ -107,6 +107,15 @@ double expected(Op op, double x, double y, double z, double t, const std::vector
       const double h = std::isnan(q) ? q : std::fmin(std::fmax(q, 0.0), 1.0);
       return y * (1 - h) + x * h - z * h * (1 - h);
     }
+    case Op::Asin: return std::asin(x);
+    case Op::Acos: return std::acos(x);
+    case Op::Atan: return std::atan(x);
+    case Op::Sinh: return std::sinh(x);
+    case Op::Cosh: return std::cosh(x);
+    case Op::Tanh: return std::tanh(x);
+    case Op::Ceil: return std::ceil(x);
+    case Op::Trunc: return std::trunc(x);
+    case Op::Log10: return std::log10(x);
   }
   return kNaN;
 }
@@ -196,6 +205,15 @@ TEST(Gradient, OneSidedRulesAtKinks) {
   EXPECT_EQ(grad(Op::Mul, 3, 4).dfdy, 3.0);
   EXPECT_EQ(grad(Op::Select, 1, 2).dfdy, 1.0);  // x < y: takes y
   EXPECT_EQ(grad(Op::Sqrt, 4, 0).dfdx, 0.25);
+  EXPECT_DOUBLE_EQ(grad(Op::Asin, 0.6, 0).dfdx, 1.25);   // 1 / sqrt(1 - 0.36)
+  EXPECT_DOUBLE_EQ(grad(Op::Acos, 0.6, 0).dfdx, -1.25);
+  EXPECT_DOUBLE_EQ(grad(Op::Atan, 2, 0).dfdx, 0.2);      // 1 / (1 + 4)
+  EXPECT_DOUBLE_EQ(grad(Op::Sinh, 1, 0).dfdx, std::cosh(1.0));
+  EXPECT_DOUBLE_EQ(grad(Op::Cosh, 1, 0).dfdx, std::sinh(1.0));
+  EXPECT_DOUBLE_EQ(grad(Op::Tanh, 0, 0).dfdx, 1.0);
+  EXPECT_EQ(grad(Op::Ceil, 1.5, 0).dfdx, 0.0);
+  EXPECT_EQ(grad(Op::Trunc, -1.5, 0).dfdx, 0.0);
+  EXPECT_DOUBLE_EQ(grad(Op::Log10, 10, 0).dfdx, 1 / (10 * std::log(10.0)));
 }
 
 template <class T> class Evaluators : public ::testing::Test {};

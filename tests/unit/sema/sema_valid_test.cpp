@@ -116,7 +116,8 @@ scene holes bounds(vec3(-2), vec3(2)) = pseudo_cube() \ sphere(r: radius);
 scene ops = union(ring, sphere()) & intersection(x, y) | difference(x, y) | complement(z) | -sphere();
 scene minmax = min(sphere(), x) | max(x, y) + clamp(x, 0, 1) + select(x < 0, 1, 2);
 scene math = sin(x) + cos(y) + tan(z) + exp(x) + log(abs(y) + 1) + sign(x) + floor(y) + fract(z)
-  + cbrt(x) + atan2(y, x) + pow(abs(x) + 1, 0.5) + mod(x, 2) + x^3 + x^tau + t * speed;
+  + cbrt(x) + atan2(y, x) + pow(abs(x) + 1, 0.5) + mod(x, 2) + x^3 + x^tau + t * speed
+  + asin(x / 3) + acos(y / 3) + atan(z) + sinh(x) + cosh(y) + tanh(z) + ceil(x) + trunc(y) + log10(abs(z) + 1);
 scene closures = moved(x - 1, vec3(1, 0, 0)) | rounded(shell) | moved(ring, vec3(0, 0, 1));
 scene sampled = sphere()(p * 2) + sphere()(vec3(x, y, 0)) * 0;
 scene blocks = { let a = x * 2; let s: shape = sphere(); a + s } | shape { let q = p * 2; q.x - 1 };

@@ -145,3 +145,89 @@ vec2 iatan2(vec2 y, vec2 x) {
   if (x.y <= 0.0 && y.y <= 0.0) hi = min(hi, -pl * 0.5);
   return vec2(max(lo, -ph), min(hi, ph));
 }
+
+//@ fn ia_arc requires ia_step
+// asin, acos, atan (docs/interval.md, "Math builtins"): the built-ins, with
+// the absolute allowance of iatan2 (4096 ulp of |r| <= pi is under 2^-10:
+// 2^-9 here). Each is monotone, so the range is its value at the ends.
+#define IA_HALF_PI_UP intBitsToFloat(0x3fc90fdb)  // the float above pi/2
+float ia_arc_bound(float r, bool up) {
+  float e = IA_OUTWARD ? 1.953125e-3 : 0.0;
+  return up ? ia_up(r + e, 1) : ia_dn(r - e, 1);
+}
+
+//@ fn iasin requires ia_arc
+// Set-based on [-1, 1] (as isqrt, ilog); asin x >= x on x >= 0 keeps 0 tight.
+vec2 iasin(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x) || x.y < -1.0 || x.x > 1.0) return EMPTY;
+  float a = max(x.x, -1.0), b = min(x.y, 1.0);
+  float lo = ia_arc_bound(asin(a), false), hi = ia_arc_bound(asin(b), true);
+  if (a >= 0.0) lo = max(lo, a);
+  if (b <= 0.0) hi = min(hi, b);
+  return vec2(max(lo, -IA_HALF_PI_UP), min(hi, IA_HALF_PI_UP));
+}
+
+//@ fn iacos requires ia_arc
+vec2 iacos(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x) || x.y < -1.0 || x.x > 1.0) return EMPTY;
+  float a = max(x.x, -1.0), b = min(x.y, 1.0);
+  float lo = b == 1.0 ? 0.0 : ia_arc_bound(acos(b), false);
+  float hi = ia_arc_bound(acos(a), true);
+  return vec2(max(lo, 0.0), min(hi, 2.0 * IA_HALF_PI_UP));
+}
+
+//@ fn iatan requires ia_arc
+vec2 iatan(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x)) return x;
+  float lo = ia_arc_bound(atan(x.x), false), hi = ia_arc_bound(atan(x.y), true);
+  if (x.x >= 0.0) { lo = max(lo, 0.0); hi = min(hi, x.y); }  // 0 <= atan x <= x
+  if (x.y <= 0.0) { hi = min(hi, 0.0); lo = max(lo, x.x); }
+  return vec2(max(lo, -IA_HALF_PI_UP), min(hi, IA_HALF_PI_UP));
+}
+
+//@ fn ia_exps requires iexp iadd isub imul
+// exp(v) and exp(-v) enclosed by iexp (proven, docs/glsl-backend.md): the
+// hyperbolic functions are built from them, not from GLSL's sinh/cosh/tanh,
+// whose precision GL only "inherits" from an exp formula.
+vec2 ia_sinh_at(float v) { return imul(isub(iexp(vec2(v)), iexp(vec2(-v))), vec2(0.5)); }
+vec2 ia_cosh_at(float v) { return imul(iadd(iexp(vec2(v)), iexp(vec2(-v))), vec2(0.5)); }
+
+//@ fn isinh requires ia_exps
+// Non-decreasing; sinh x >= x on x >= 0 keeps 0 (and the small x) tight.
+vec2 isinh(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x)) return x;
+  float lo = ia_sinh_at(x.x).x, hi = ia_sinh_at(x.y).y;
+  if (x.x >= 0.0) lo = max(lo, x.x);
+  if (x.y <= 0.0) hi = min(hi, x.y);
+  return vec2(lo, hi);
+}
+
+//@ fn icosh requires ia_exps
+// Even, growing with |x|: from the smallest and largest magnitude; >= 1.
+vec2 icosh(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x)) return x;
+  float m = x.x >= 0.0 ? x.x : (x.y <= 0.0 ? -x.y : 0.0), g = max(-x.x, x.y);
+  return vec2(max(ia_cosh_at(m).x, 1.0), ia_cosh_at(g).y);
+}
+
+//@ fn itanh requires iexp iadd isub idiv
+// tanh v = 1 - 2 / (exp(2 v) + 1), one use of exp per end (2 v is exact or
+// overflows to inf, where the quotient is 0); in [-1, 1], |tanh x| <= |x|.
+vec2 ia_tanh_at(float v) { return isub(vec2(1.0), idiv(vec2(2.0), iadd(iexp(vec2(2.0 * v)), vec2(1.0)))); }
+vec2 itanh(vec2 x) {
+  x = ia_ftz(x);
+  if (ia_empty(x)) return x;
+  float lo = ia_tanh_at(x.x).x, hi = ia_tanh_at(x.y).y;
+  if (x.x >= 0.0) { lo = max(lo, 0.0); hi = min(hi, x.y); }
+  if (x.y <= 0.0) { hi = min(hi, 0.0); lo = max(lo, x.x); }
+  return clamp(vec2(lo, hi), -1.0, 1.0);
+}
+
+//@ fn ilog10 requires ilog imul
+// log10 x = log x * (1 / ln 10), with the floats around 1 / ln 10.
+vec2 ilog10(vec2 x) { return imul(ilog(x), vec2(intBitsToFloat(0x3ede5bd8), intBitsToFloat(0x3ede5bd9))); }

@@ -157,3 +157,10 @@ vec2 ismoothunion(vec2 a, vec2 b, vec2 k) {
   vec2 hi = ia_smoothunion_formula(vec2(a.y), vec2(b.y), k);
   return vec2(ia_blend_end(a.x, b.x, lo, false), ia_blend_end(a.y, b.y, hi, true));
 }
+
+//@ fn iceil requires base
+vec2 iceil(vec2 x) { return ia_empty(x) ? x : ceil(ia_ftz(x)); }
+
+//@ fn itrunc requires base
+// trunc is non-decreasing (floor on x >= 0, ceil on x <= 0).
+vec2 itrunc(vec2 x) { return ia_empty(x) ? x : trunc(ia_ftz(x)); }

@@ -28,3 +28,6 @@ float psmoothunion(float a, float b, float k) {
   float h = min(max(0.5 + 0.5 * (b - a) / k, 0.0), 1.0);
   return b * (1.0 - h) + a * h - k * h * (1.0 - h);
 }
+
+//@ fn plog10
+float plog10(float x) { return log(x) * 0.434294482; }

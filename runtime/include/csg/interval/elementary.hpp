@@ -1,4 +1,5 @@
-// Elementary functions: pown, pow, exp, log, sin, cos, tan, atan2, cbrt.
+// Elementary functions: pown, pow, exp, log, sin, cos, tan, atan2, cbrt,
+// asin, acos, atan, sinh, cosh, tanh, log10.
 // Every bound is computed in double and, for float intervals, converted
 // outward (float_down/float_up): the float result is then the tightest float
 // enclosure of a rigorous double one, and SIMD lanes can reuse it bit-exactly.
@@ -235,6 +236,71 @@ inline Intervald atan2_d(Intervald y, Intervald x) noexcept {
   return {fmax2(lo, -ph), fmin2(hi, ph)};
 }
 
+// The functions of issue 13, each monotone (cosh: on each side of 0), so the
+// range is the widened libm value at the ends; known ranges and the bounds
+// |asin x| >= |x|, |atan x| <= |x|, |sinh x| >= |x|, |tanh x| <= |x| are
+// applied after widening (they keep signs right and 0 tight).
+// asin, acos: set-based on [-1, 1], points outside dropped (as sqrt, log).
+inline Intervald asin_d(Intervald x) noexcept {
+  if (x.hi < -1.0 || x.lo > 1.0) return Intervald::empty();
+  const double a = fmax2(x.lo, -1.0), b = fmin2(x.hi, 1.0), h = pi_hi() * 0.5;
+  double lo = lm_down(std::asin(a), a == 0.0), hi = lm_up(std::asin(b), b == 0.0);
+  if (a >= 0.0) lo = fmax2(lo, a);
+  if (b <= 0.0) hi = fmin2(hi, b);
+  return {fmax2(lo, -h), fmin2(hi, h)};
+}
+inline Intervald acos_d(Intervald x) noexcept {
+  if (x.hi < -1.0 || x.lo > 1.0) return Intervald::empty();
+  const double a = fmax2(x.lo, -1.0), b = fmin2(x.hi, 1.0);
+  const double lo = lm_down(std::acos(b), b == 1.0), hi = lm_up(std::acos(a), a == 1.0);
+  return {fmax2(lo, 0.0), fmin2(hi, pi_hi())};
+}
+inline Intervald atan_d(Intervald x) noexcept {
+  const double h = pi_hi() * 0.5;
+  double lo = lm_down(std::atan(x.lo), x.lo == 0.0), hi = lm_up(std::atan(x.hi), x.hi == 0.0);
+  if (x.lo >= 0.0) lo = fmax2(lo, 0.0), hi = fmin2(hi, x.hi);
+  if (x.hi <= 0.0) hi = fmin2(hi, 0.0), lo = fmax2(lo, x.lo);
+  return {fmax2(lo, -h), fmin2(hi, h)};
+}
+inline bool zero_or_inf(double v) noexcept { return v == 0.0 || std::isinf(v); }
+inline Intervald sinh_d(Intervald x) noexcept {
+  double lo = lm_down(std::sinh(x.lo), zero_or_inf(x.lo)), hi = lm_up(std::sinh(x.hi), zero_or_inf(x.hi));
+  if (x.lo >= 0.0) lo = fmax2(lo, x.lo);
+  if (x.hi <= 0.0) hi = fmin2(hi, x.hi);
+  return {lo, hi};
+}
+inline Intervald cosh_d(Intervald x) noexcept {
+  const double m = x.mig(), g = x.mag();  // cosh is even and grows with |x|
+  return {fmax2(lm_down(std::cosh(m), zero_or_inf(m)), 1.0), lm_up(std::cosh(g), zero_or_inf(g))};
+}
+inline Intervald tanh_d(Intervald x) noexcept {
+  double lo = lm_down(std::tanh(x.lo), zero_or_inf(x.lo)), hi = lm_up(std::tanh(x.hi), zero_or_inf(x.hi));
+  if (x.lo >= 0.0) lo = fmax2(lo, 0.0), hi = fmin2(hi, x.hi);
+  if (x.hi <= 0.0) hi = fmin2(hi, 0.0), lo = fmax2(lo, x.lo);
+  return {fmax2(lo, -1.0), fmin2(hi, 1.0)};
+}
+// log10 is exact at the powers of ten that are doubles (10^0 .. 10^22).
+inline bool log10_exact(double v, double& k) noexcept {
+  double p = 1.0;
+  for (int i = 0; i <= 22; ++i, p *= 10.0)
+    if (v == p) return k = i, true;
+  return false;
+}
+inline double log10_bound(double v, bool up) noexcept {
+  double k = 0;
+  if (log10_exact(v, k)) return k;
+  const double r = std::log10(v);
+  return up ? lm_up(r, std::isinf(v)) : lm_down(r, std::isinf(v));
+}
+inline Intervald log10_d(Intervald x) noexcept {
+  if (x.hi <= 0.0) return Intervald::empty();
+  double lo = x.lo <= 0.0 ? -kInfD : log10_bound(x.lo, false);
+  double hi = log10_bound(x.hi, true);
+  if (x.lo >= 1.0) lo = fmax2(lo, 0.0);
+  if (x.hi <= 1.0) hi = fmin2(hi, 0.0);
+  return {lo, hi};
+}
+
 }  // namespace detail
 
 // x^n for integer n; pown(X, 0) = [1, 1] (also for X holding 0).
@@ -264,6 +330,13 @@ CSG_IA_UNARY_VIA_DOUBLE(exp, detail::exp_d)
 CSG_IA_UNARY_VIA_DOUBLE(log, detail::log_d)
 CSG_IA_UNARY_VIA_DOUBLE(cbrt, detail::cbrt_d)
 CSG_IA_UNARY_VIA_DOUBLE(tan, detail::tan_d)
+CSG_IA_UNARY_VIA_DOUBLE(asin, detail::asin_d)
+CSG_IA_UNARY_VIA_DOUBLE(acos, detail::acos_d)
+CSG_IA_UNARY_VIA_DOUBLE(atan, detail::atan_d)
+CSG_IA_UNARY_VIA_DOUBLE(sinh, detail::sinh_d)
+CSG_IA_UNARY_VIA_DOUBLE(cosh, detail::cosh_d)
+CSG_IA_UNARY_VIA_DOUBLE(tanh, detail::tanh_d)
+CSG_IA_UNARY_VIA_DOUBLE(log10, detail::log10_d)
 #undef CSG_IA_UNARY_VIA_DOUBLE
 
 template <class T> inline Interval<T> sin(Interval<T> x) noexcept {

@@ -42,6 +42,10 @@ template <class T> inline Interval<T> floor(Interval<T> x) noexcept {
 template <class T> inline Interval<T> ceil(Interval<T> x) noexcept {
   return x.is_empty() ? x : Interval<T>{std::ceil(x.lo), std::ceil(x.hi)};
 }
+// trunc is non-decreasing too (floor on x >= 0, ceil on x <= 0).
+template <class T> inline Interval<T> trunc(Interval<T> x) noexcept {
+  return x.is_empty() ? x : Interval<T>{std::trunc(x.lo), std::trunc(x.hi)};
+}
 
 // Set operations. With empty = {+inf, -inf}, hull needs no special case.
 template <class T> inline Interval<T> hull(Interval<T> x, Interval<T> y) noexcept {

@@ -14,6 +14,14 @@ inline Interval8f sin(Interval8f x) noexcept { return detail8::map1(x, [](Interv
 inline Interval8f cos(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return cos(v); }); }
 inline Interval8f tan(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return tan(v); }); }
 inline Interval8f cbrt(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return cbrt(v); }); }
+inline Interval8f asin(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return asin(v); }); }
+inline Interval8f acos(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return acos(v); }); }
+inline Interval8f atan(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return atan(v); }); }
+inline Interval8f sinh(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return sinh(v); }); }
+inline Interval8f cosh(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return cosh(v); }); }
+inline Interval8f tanh(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return tanh(v); }); }
+inline Interval8f log10(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return log10(v); }); }
+inline Interval8f trunc(Interval8f x) noexcept { return detail8::map1(x, [](Intervalf v) { return trunc(v); }); }
 inline Interval8f pown(Interval8f x, long n) noexcept {
   return detail8::map1(x, [n](Intervalf v) { return pown(v, n); });
 }
