@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <type_traits>
 
@@ -146,6 +147,118 @@ TEST(Blend, TightWhereMonotone) {
   const ia::Intervald u{-1, 1};
   EXPECT_LT(ia::r_union(u, u, ia::Intervald::point(0)).hi, 0.5858);
   EXPECT_GE(ia::r_union_formula(u, u, ia::Intervald::point(0)).hi, 2.0);
+}
+
+// Pasko's blend union B = R0(a, b) - a0 / (1 + (a/a1)^2 + (b/a2)^2).
+template <class H> H ref_pasko(H a, H b, H a0, H a1, H a2) {
+  const H u = a / a1, v = b / a2;
+  return ref_r_union<H>(a, b, H(0)) - a0 / (H(1) + u * u + v * v);
+}
+
+// Blend parameters: (a0, a1, a2) inside the monotone domain (up to its edge,
+// 8 / (3 sqrt 3) min(|a1|, |a2|)), past it, negative, and as intervals.
+template <class T> struct PaskoParams {
+  Interval<T> a0, a1, a2;
+};
+template <class T> PaskoParams<T> pasko_params(Gen<T>& g) {
+  const T s1 = static_cast<T>(std::ldexp(0.5 + g.uni(), g.pick(7) - 3)), s2 = static_cast<T>(0.25 + 2 * g.uni());
+  const T m = std::fmin(s1, s2);
+  const T edge = static_cast<T>(1.5396 * static_cast<double>(m));  // just inside 8 / (3 sqrt 3) = 1.53960071...
+  Interval<T> a1 = Interval<T>::point(g.pick(2) != 0 ? s1 : -s1), a2 = Interval<T>::point(s2);
+  Interval<T> a0;
+  switch (g.pick(7)) {
+    case 0: a0 = Interval<T>::point(edge); break;
+    case 1: a0 = Interval<T>::point(static_cast<T>(g.uni()) * edge); break;
+    case 2: a0 = Interval<T>::of(T(0), edge); break;
+    case 3: a0 = Interval<T>::point(static_cast<T>(3 * m)); break;  // past the edge: general
+    case 4: a0 = Interval<T>::point(static_cast<T>(-0.5)); break;   // negative: never monotone
+    case 5:
+      a0 = Interval<T>::point(static_cast<T>(0.5 * static_cast<double>(m)));
+      a1 = Interval<T>::of(s1, 2 * s1);  // interval parameters
+      break;
+    default: a0 = Interval<T>::point(T(0.5)), a1 = Interval<T>::of(T(-1), T(1)); break;  // a1 holds 0
+  }
+  return {a0, a1, a2};
+}
+
+template <class T, class F, class R> void check_pasko(std::uint64_t seed, F f, R ref) {
+  using H = WiderT<T>;
+  Gen<T> g(seed);
+  long checked = 0, bad = 0;
+  for (int i = 0; i < kBoxes; ++i) {
+    const Interval<T> a = g.interval(), b = g.interval();
+    const PaskoParams<T> q = pasko_params(g);
+    const Interval<T> r = f(a, b, q.a0, q.a1, q.a2);
+    ASSERT_TRUE(r.is_empty() ? (r.lo == Interval<T>::inf()) : r.lo <= r.hi) << str(r);
+    for (T x : g.points(a, 2))
+      for (T y : g.points(b, 2))
+        for (T p1 : g.points(q.a1, 1)) {
+          const H v = ref(static_cast<H>(x), static_cast<H>(y), static_cast<H>(q.a0.lo), static_cast<H>(p1),
+                          static_cast<H>(q.a2.lo));
+          if (!std::isfinite(v)) continue;
+          ++checked;
+          const int e = std::is_same_v<T, float> ? -46 : -58;
+          const H slack = std::ldexp(std::fabs(static_cast<H>(x)) + std::fabs(static_cast<H>(y)) + std::fabs(v) + 1, e);
+          if (!(static_cast<H>(r.lo) - slack <= v && v <= static_cast<H>(r.hi) + slack) && bad++ < 5)
+            ADD_FAILURE() << "a=" << str(a) << " b=" << str(b) << " a0=" << str(q.a0) << " a1=" << str(q.a1)
+                          << " a2=" << str(q.a2) << " at (" << double(x) << ", " << double(y) << ") value "
+                          << double(v) << " result " << str(r);
+        }
+  }
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(checked, kBoxes);
+}
+
+TEST(Blend, PaskoUnionEnclosesDouble) {
+  check_pasko<double>(31, [](auto... v) { return ia::pasko_union(v...); }, ref_pasko<long double>);
+}
+TEST(Blend, PaskoUnionEnclosesFloat) {
+  check_pasko<float>(32, [](auto... v) { return ia::pasko_union(v...); }, ref_pasko<double>);
+}
+TEST(Blend, PaskoIntersectionEnclosesDouble) {
+  check_pasko<double>(33, [](auto... v) { return ia::pasko_intersection(v...); },
+                      [](long double a, long double b, long double a0, long double a1, long double a2) {
+                        return -ref_pasko<long double>(-a, -b, -a0, a1, a2);
+                      });
+}
+
+// Where it is monotone the enclosure is [B(lo, lo), B(hi, hi)] to rounding,
+// at or inside the naive one (R0's tight op minus the displacement's naive
+// enclosure: how blend_union lowers without the op); the mean width ratio is
+// printed (docs/interval.md quotes it).
+TEST(Blend, PaskoTightWhereMonotone) {
+  Gen<double> g(41);
+  double sum_ratio = 0;
+  int n = 0;
+  for (int i = 0; i < kBoxes; ++i) {
+    const double a0v = static_cast<double>(g.pick(601) - 300) / 100, b0v = static_cast<double>(g.pick(601) - 300) / 100;
+    const ia::Intervald a{a0v, a0v + 0.5 * g.uni()}, b{b0v, b0v + 0.5 * g.uni()};
+    const double a1 = 0.5 + g.uni(), a2 = 0.5 + g.uni(), a0 = 1.5 * std::fmin(a1, a2) * g.uni();
+    using I = ia::Intervald;
+    const I r = ia::pasko_union(a, b, I::point(a0), I::point(a1), I::point(a2));
+    const I naive = ia::r_union(a, b, I::point(0)) - I::point(a0) / (I::point(1) + ia::sqr(a / I::point(a1)) +
+                                                                      ia::sqr(b / I::point(a2)));
+    using L = long double;
+    const L slack = 1e-13L * (std::fabs(a0v) + std::fabs(b0v) + 2);
+    EXPECT_GE(r.lo, ref_pasko<L>(a.lo, b.lo, a0, a1, a2) - slack);
+    EXPECT_LE(r.hi, ref_pasko<L>(a.hi, b.hi, a0, a1, a2) + slack);
+    EXPECT_GE(r.lo, naive.lo - slack);
+    EXPECT_LE(r.hi, naive.hi + slack);
+    if (HasFailure()) break;
+    if (naive.hi - naive.lo > 0) {
+      sum_ratio += (r.hi - r.lo) / (naive.hi - naive.lo);
+      ++n;
+    }
+  }
+  std::printf("pasko_union: mean width / naive width %.3f over %d boxes\n", sum_ratio / n, n);
+  // a = b = [-0.6, 0.6], a0 = 1.5, a1 = a2 = 1: the range is [B(-0.6, -0.6),
+  // B(0.6, 0.6)] = [-2.920621, -0.520621] (width 2.4); the naive enclosure
+  // subtracts the displacement's [0.872, 1.5] from R0's: [-3.548528, -0.520621].
+  using I = ia::Intervald;
+  const I u{-0.6, 0.6};
+  const I r = ia::pasko_union(u, u, I::point(1.5), I::point(1), I::point(1));
+  EXPECT_NEAR(r.lo, -2.9206207, 1e-6);
+  EXPECT_NEAR(r.hi, -0.5206207, 1e-6);
 }
 
 }  // namespace

@@ -71,4 +71,48 @@ template <class T> inline Interval<T> smooth_union(Interval<T> a, Interval<T> b,
   });
 }
 
+// Pasko's blending union (HyperFun hfBlendUni, f < 0 inside):
+// B = R0(a, b) - a0 / (1 + (a / a1)^2 + (b / a2)^2), written as the stdlib's
+// blend_union writes it. docs/interval.md ("The Pasko blend") proves B
+// non-decreasing in a and b for 0 <= a0 <= 8 / (3 sqrt 3) min(|a1|, |a2|);
+// its limits are min's, so there its range is its value at the bounds.
+// Elsewhere: the tight R0 minus the naive enclosure of the displacement.
+template <class T>
+inline Interval<T> pasko_union_formula(Interval<T> a, Interval<T> b, Interval<T> a0, Interval<T> a1,
+                                       Interval<T> a2) noexcept {
+  const Interval<T> one = Interval<T>::point(T(1));
+  return r_union_formula(a, b, Interval<T>::point(T(0))) - a0 / (one + sqr(a / a1) + sqr(b / a2));
+}
+
+namespace detail {
+// A double below 8 / (3 sqrt 3) = 1.5396007178390020386...
+constexpr double kPaskoSlopeLo = 1.5396007178390018;
+// Whether every a0 in A0 satisfies 0 <= a0 <= 8 / (3 sqrt 3) min(|a1|, |a2|)
+// for every a1 in A1, a2 in A2: the product rounded down, then a step lower.
+template <class T> inline bool pasko_monotone(Interval<T> a0, Interval<T> a1, Interval<T> a2) noexcept {
+  if (a0.is_empty() || a1.is_empty() || a2.is_empty() || !(a0.lo >= T(0))) return false;
+  const double m = std::fmin(static_cast<double>(a1.mig()), static_cast<double>(a2.mig()));
+  return static_cast<double>(a0.hi) <= next_down(m * kPaskoSlopeLo);
+}
+}  // namespace detail
+
+template <class T>
+inline Interval<T> pasko_union(Interval<T> a, Interval<T> b, Interval<T> a0, Interval<T> a1, Interval<T> a2) noexcept {
+  if (a.is_empty() || b.is_empty() || a0.is_empty() || a1.is_empty() || a2.is_empty()) return Interval<T>::empty();
+  if (!detail::pasko_monotone(a0, a1, a2))
+    return r_union(a, b, Interval<T>::point(T(0))) -
+           a0 / (Interval<T>::point(T(1)) + sqr(a / a1) + sqr(b / a2));
+  return detail::monotone_range(a, b, a0, [a1, a2](Interval<T> u, Interval<T> v, Interval<T> p) {
+    return pasko_union_formula(u, v, p, a1, a2);
+  });
+}
+
+// Pasko's blending intersection (hfBlendInt): R0's intersection minus the same
+// displacement, = -pasko_union(-a, -b, -a0, a1, a2) exactly (negation is exact).
+template <class T>
+inline Interval<T> pasko_intersection(Interval<T> a, Interval<T> b, Interval<T> a0, Interval<T> a1,
+                                      Interval<T> a2) noexcept {
+  return -pasko_union(-a, -b, -a0, a1, a2);
+}
+
 }  // namespace csg::ia
