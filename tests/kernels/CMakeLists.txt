@@ -77,7 +77,8 @@ set(csg_ia_op_kernels
   op_add:add op_sub:sub op_mul:mul op_div:div op_neg:neg op_recip:recip op_sqr:sqr op_sqrt:sqrt op_pow:pow
   op_exp:exp op_log:log op_sin:sin op_cos:cos op_tan:tan op_atan2:atan2 op_abs:abs op_sign:sign op_min:min
   op_max:max op_floor:floor op_pown_m8:pown:-8 op_pown_m7:pown:-7 op_pown_m3:pown:-3 op_pown_m2:pown:-2
-  op_pown_3:pown:3 op_pown_7:pown:7 op_pown_8:pown:8)
+  op_pown_3:pown:3 op_pown_7:pown:7 op_pown_8:pown:8
+  op_asin:asin op_acos:acos op_atan:atan op_sinh:sinh op_cosh:cosh op_tanh:tanh op_ceil:ceil op_trunc:trunc op_log10:log10)
 set(csg_ia_gen ${CMAKE_CURRENT_BINARY_DIR}/gen_ia)
 set(csg_ia_ops_file ${CMAKE_CURRENT_SOURCE_DIR}/ia_ops.csg)
 # One translation unit holds every kernel, each in a namespace of its own

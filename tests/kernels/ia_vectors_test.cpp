@@ -10,7 +10,7 @@
 // Ops emitted without vectors: cbrt, fract, mod, runion, smoothunion, the
 // comparisons, and/or/not, select (ITF1788 has none of them; the kernel
 // conformance test checks them against the interpreter). Vector ops the
-// generator never emits (ceil, pos, fma, the reverse and set ops, ...) are
+// generator never emits (pos, fma, the reverse and set ops, ...) are
 // skipped, as are pown rows with exponent 0 or 1 (x^0 and x^1 fold away);
 // pown rows with exponent 2 and -1 go through the sqr and recip kernels,
 // which is what x^2 and x^-1 compile to.
@@ -96,6 +96,15 @@ template <class T> I<T> library(const std::string& op, const std::vector<Arg>& a
   if (op == "min") return ia::min(x, y);
   if (op == "max") return ia::max(x, y);
   if (op == "floor") return ia::floor(x);
+  if (op == "asin") return ia::asin(x);
+  if (op == "acos") return ia::acos(x);
+  if (op == "atan") return ia::atan(x);
+  if (op == "sinh") return ia::sinh(x);
+  if (op == "cosh") return ia::cosh(x);
+  if (op == "tanh") return ia::tanh(x);
+  if (op == "ceil") return ia::ceil(x);
+  if (op == "trunc") return ia::trunc(x);
+  if (op == "log10") return ia::log10(x);
   ADD_FAILURE() << "no library function for " << op;
   return I<T>::empty();
 }
