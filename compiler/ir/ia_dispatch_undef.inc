@@ -10,3 +10,4 @@
 #undef IA_TRI2
 #undef IA_SELECT
 #undef IA_LEAF
+#undef IA_TRI0

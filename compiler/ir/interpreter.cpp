@@ -1,11 +1,13 @@
 #include "compiler/ir/interpreter.hpp"
 
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include "compiler/ir/liveness.hpp"
+#include "compiler/ir/op_step.hpp"
 #include "compiler/ir/scalar_ops.hpp"
 #include "compiler/support/internal_error.hpp"
 
@@ -126,122 +128,37 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
 template <class T>
 GradientEvaluator<T>::GradientEvaluator(const Function& fn) : tape_(compile_tape(fn)), slots_(tape_.steps.size()) {}
 
+namespace {
+// The gradient evaluator's leaves: x, y, z vary, t and params are constants.
+template <class T> struct DualLeaves {
+  T px, py, pz, pt;
+  std::span<const double> params;
+  dual::Dual<T> constant(const Tape::Step& s) const { return dual::konst(static_cast<T>(s.imm)); }
+  dual::Dual<T> x(const Tape::Step&) const { return dual::var_x(px); }
+  dual::Dual<T> y(const Tape::Step&) const { return dual::var_y(py); }
+  dual::Dual<T> z(const Tape::Step&) const { return dual::var_z(pz); }
+  dual::Dual<T> t(const Tape::Step&) const { return dual::konst(pt); }
+  dual::Dual<T> param(const Tape::Step& s) const {
+    return dual::konst(static_cast<T>(params[static_cast<std::size_t>(s.iimm)]));
+  }
+  bool bconst(const Tape::Step& s) const { return s.iimm != 0; }
+};
+}  // namespace
+
 template <class T>
 Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const double> params) {
   check_params(tape_, params);
+  using D = dual::Dual<T>;  // the slots' Dual has its layout; booleans are 0/1 values there
   Dual* v = slots_.data();
-  // k * d, with 0 * anything = 0 so a constant operand's zero derivative
-  // does not turn into NaN where k is infinite.
-  const auto scale = [](const Dual& d, T k, T value) {
-    const auto m = [k](T e) { return e == T(0) ? T(0) : e * k; };
-    return Dual{value, m(d.dx), m(d.dy), m(d.dz)};
-  };
-  const auto sum = [](const Dual& p, const Dual& q, T value) {
-    return Dual{value, p.dx + q.dx, p.dy + q.dy, p.dz + q.dz};
-  };
-  const auto konst = [](T value) { return Dual{value, 0, 0, 0}; };
-  const auto truth = [](bool b) { return Dual{b ? T(1) : T(0), 0, 0, 0}; };
+  const DualLeaves<T> leaf{x, y, z, t, params};
   for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
     const Tape::Step& s = tape_.steps[i];
-    const Dual a = v[s.a], b = v[s.b], c = v[s.c];
-    Dual r;
-    switch (s.op) {
-      case Op::Const: r = konst(static_cast<T>(s.imm)); break;
-      case Op::X: r = {x, 1, 0, 0}; break;
-      case Op::Y: r = {y, 0, 1, 0}; break;
-      case Op::Z: r = {z, 0, 0, 1}; break;
-      case Op::T: r = konst(t); break;
-      case Op::Param: r = konst(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
-      case Op::Add: r = sum(a, b, a.v + b.v); break;
-      case Op::Sub: r = sum(a, scale(b, T(-1), 0), a.v - b.v); break;
-      case Op::Mul: r = sum(scale(a, b.v, 0), scale(b, a.v, 0), a.v * b.v); break;
-      case Op::Div: {
-        const T q = a.v / b.v;
-        r = sum(scale(a, T(1) / b.v, 0), scale(b, -q / b.v, 0), q);
-        break;
-      }
-      case Op::Neg: r = scale(a, T(-1), -a.v); break;
-      case Op::Recip: r = scale(a, T(-1) / (a.v * a.v), T(1) / a.v); break;
-      case Op::Sqr: r = scale(a, T(2) * a.v, a.v * a.v); break;
-      case Op::Pown:
-        r = scale(a, s.iimm == 0 ? T(0) : static_cast<T>(s.iimm) * scalar::pown(a.v, s.iimm - 1),
-                  scalar::pown(a.v, s.iimm));
-        break;
-      case Op::Pow: {
-        // d(a^b) = b a^(b-1) da + a^b ln(a) db; each term only where its operand varies.
-        const T p = scalar::pow(a.v, b.v);
-        r = sum(scale(a, b.v * scalar::pow(a.v, b.v - T(1)), 0), scale(b, p * std::log(a.v), 0), p);
-        break;
-      }
-      case Op::Sqrt: {
-        const T q = std::sqrt(a.v);
-        r = scale(a, T(1) / (T(2) * q), q);
-        break;
-      }
-      case Op::Cbrt: {
-        const T q = std::cbrt(a.v);
-        r = scale(a, T(1) / (T(3) * q * q), q);
-        break;
-      }
-      case Op::Exp: {
-        const T e = std::exp(a.v);
-        r = scale(a, e, e);
-        break;
-      }
-      case Op::Log: r = scale(a, T(1) / a.v, std::log(a.v)); break;
-      case Op::Sin: r = scale(a, std::cos(a.v), std::sin(a.v)); break;
-      case Op::Cos: r = scale(a, -std::sin(a.v), std::cos(a.v)); break;
-      case Op::Tan: {
-        const T q = std::tan(a.v);
-        r = scale(a, T(1) + q * q, q);
-        break;
-      }
-      case Op::Atan2: {
-        // atan2(a, b): d = (b da - a db) / (a^2 + b^2)
-        const T den = a.v * a.v + b.v * b.v;
-        r = sum(scale(a, b.v / den, 0), scale(b, -a.v / den, 0), scalar::atan2(a.v, b.v));
-        break;
-      }
-      case Op::Abs: r = scale(a, a.v > 0 ? T(1) : a.v < 0 ? T(-1) : T(0), std::abs(a.v)); break;
-      case Op::Sign: r = konst(scalar::sign(a.v)); break;
-      case Op::Min: r = b.v < a.v ? b : a; r.v = scalar::min(a.v, b.v); break;
-      case Op::Max: r = b.v > a.v ? b : a; r.v = scalar::max(a.v, b.v); break;
-      case Op::Floor: r = konst(std::floor(a.v)); break;
-      case Op::Fract: r = a; r.v = scalar::fract(a.v); break;
-      case Op::Mod: r = sum(a, scale(b, -std::floor(a.v / b.v), 0), scalar::mod(a.v, b.v)); break;
-      case Op::Lt: r = truth(a.v < b.v); break;
-      case Op::Le: r = truth(a.v <= b.v); break;
-      case Op::Gt: r = truth(a.v > b.v); break;
-      case Op::Ge: r = truth(a.v >= b.v); break;
-      case Op::Eq: r = truth(a.v == b.v); break;
-      case Op::Ne: r = truth(a.v != b.v); break;
-      case Op::BConst: r = truth(s.iimm != 0); break;
-      case Op::And: r = truth(a.v != 0 && b.v != 0); break;
-      case Op::Or: r = truth(a.v != 0 || b.v != 0); break;
-      case Op::Not: r = truth(a.v == 0); break;
-      case Op::Select: r = a.v != 0 ? b : c; break;
-      case Op::RUnion: {
-        // s = sqrt(|R|), R = (a - c b)^2 + (1 - c^2) b^2: dR/da = 2 (a - c b),
-        // dR/db = 2 (b - c a), dR/dc = -2 a b; at s = 0 the radical's terms
-        // are taken as 0, as the expanded form's dual numbers do.
-        const T al = c.v, d = a.v - al * b.v;
-        const T raw = d * d + (T(1) - al * al) * (b.v * b.v);
-        const T sq = std::sqrt(std::abs(raw)), den = T(1) + al;
-        const T k = sq == T(0) ? T(0) : (raw < 0 ? T(-1) : T(1)) / sq;
-        const T f = scalar::r_union(a.v, b.v, al);
-        r = sum(sum(scale(a, (T(1) - k * d) / den, 0), scale(b, (T(1) - k * (b.v - al * a.v)) / den, 0), 0),
-                scale(c, (k * a.v * b.v - f) / den, 0), f);
-        break;
-      }
-      case Op::SmoothUnion: {
-        // df/da = h, df/db = 1 - h, df/dk = -h (1 - h).
-        const T h = scalar::smooth_union_h(a.v, b.v, c.v);
-        r = sum(sum(scale(a, h, 0), scale(b, T(1) - h, 0), 0), scale(c, -h * (T(1) - h), 0),
-                scalar::smooth_union(a.v, b.v, c.v));
-        break;
-      }
-    }
-    v[i] = r;
+    D r = dual::konst(T(0));
+    bool rb = false;
+    dual_step(s, std::bit_cast<D>(v[s.a]), std::bit_cast<D>(v[s.b]), std::bit_cast<D>(v[s.c]), v[s.a].v != 0,
+              v[s.b].v != 0, leaf, r, rb);
+    if (rb) r = dual::konst(T(1));  // a truth: true is 1; false, the 0 r starts as
+    v[i] = std::bit_cast<Dual>(r);
   }
   const Dual& f = v[tape_.field];
   return {f.dx, f.dy, f.dz, f.v};

@@ -1,6 +1,7 @@
-// Forward-mode dual numbers over x, y, z for the gradients of generated
-// kernels: the interpreter's GradientEvaluator op for op (docs/ir.md,
-// "Gradients"), so values and partials are the same bits. Header-only, C++17.
+// Forward-mode dual numbers over x, y, z: the one place of the gradient
+// formulas, for generated kernels and, through compiler/ir/op_step.hpp, the
+// interpreter's GradientEvaluator and the tape VM (docs/ir.md, "Gradients"),
+// so values and partials are the same bits. Header-only, C++17.
 #pragma once
 
 #include <cmath>
@@ -117,5 +118,18 @@ template <class T> inline Dual<T> smooth_union(Dual<T> a, Dual<T> b, Dual<T> c) 
 template <class T> inline Dual<T> mod(Dual<T> a, Dual<T> b) noexcept {
   return sum(a, scale(b, -std::floor(a.v / b.v), T(0)), point::mod(a.v, b.v));
 }
+
+// Comparisons, logic and select, named as csg::ia's (Ops.def's interval
+// column): booleans are plain bools over the values.
+template <class T> inline bool lt(Dual<T> a, Dual<T> b) noexcept { return a.v < b.v; }
+template <class T> inline bool le(Dual<T> a, Dual<T> b) noexcept { return a.v <= b.v; }
+template <class T> inline bool gt(Dual<T> a, Dual<T> b) noexcept { return a.v > b.v; }
+template <class T> inline bool ge(Dual<T> a, Dual<T> b) noexcept { return a.v >= b.v; }
+template <class T> inline bool eq(Dual<T> a, Dual<T> b) noexcept { return a.v == b.v; }
+template <class T> inline bool ne(Dual<T> a, Dual<T> b) noexcept { return a.v != b.v; }
+inline bool tri_and(bool p, bool q) noexcept { return p && q; }
+inline bool tri_or(bool p, bool q) noexcept { return p || q; }
+inline bool tri_not(bool p) noexcept { return !p; }
+template <class T> inline Dual<T> select(bool p, Dual<T> b, Dual<T> c) noexcept { return p ? b : c; }
 
 }  // namespace csg::dual

@@ -1,0 +1,19 @@
+// The body of interval_step and dual_step (op_step.hpp): a switch over every
+// op of Ops.def, calling its function in the namespace CSG_STEP_LIB names.
+#define IA_NUM1(f) r = CSG_STEP_LIB::f(a); return
+#define IA_NUM2(f) r = CSG_STEP_LIB::f(a, b); return
+#define IA_NUM3(f) r = CSG_STEP_LIB::f(a, b, c); return
+#define IA_POWN(f) r = CSG_STEP_LIB::f(a, static_cast<long>(s.iimm)); return
+#define IA_CMP(f) rb = CSG_STEP_LIB::f(a, b); return
+#define IA_TRI1(f) rb = CSG_STEP_LIB::f(p); return
+#define IA_TRI2(f) rb = CSG_STEP_LIB::f(p, q); return
+#define IA_SELECT(f) r = CSG_STEP_LIB::f(p, b, c); return
+#define IA_LEAF(f) r = leaf.f(s); return
+#define IA_TRI0(f) rb = leaf.f(s); return
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  case Op::id:                                                                  \
+    interval;
+switch (s.op) {
+#include "compiler/ir/Ops.def"
+}
+#include "compiler/ir/ia_dispatch_undef.inc"
