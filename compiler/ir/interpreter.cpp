@@ -170,67 +170,37 @@ template <class T>
 BoxEvaluator<T>::BoxEvaluator(const Function& fn)
     : tape_(compile_tape(fn)), num_(tape_.steps.size(), I::entire()), bool_(tape_.steps.size()) {}
 
+namespace {
+// The box evaluator's leaves: constants and params as the T intervals around
+// their real values.
+template <class T> struct BoxLeaves {
+  using I = ia::Interval<T>;
+  I px, py, pz, pt;
+  std::span<const double> params;
+  I constant(const Tape::Step& s) const { return enclose<T>(s.lo, s.hi); }
+  I x(const Tape::Step&) const { return px; }
+  I y(const Tape::Step&) const { return py; }
+  I z(const Tape::Step&) const { return pz; }
+  I t(const Tape::Step&) const { return pt; }
+  I param(const Tape::Step& s) const {
+    const double value = params[static_cast<std::size_t>(s.iimm)];
+    return enclose<T>(value, value);
+  }
+  ia::Tri bconst(const Tape::Step& s) const { return s.iimm != 0 ? ia::Tri::True : ia::Tri::False; }
+};
+}  // namespace
+
 template <class T>
 typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<const double> params) {
   check_params(tape_, params);
   I* v = num_.data();
   ia::Tri* bv = bool_.data();
-  const auto tri = [](bool b) { return b ? ia::Tri::True : ia::Tri::False; };
+  const BoxLeaves<T> leaf{x, y, z, t, params};
   for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
     const Tape::Step& s = tape_.steps[i];
-    const I a = v[s.a], b = v[s.b], c = v[s.c];
-    const ia::Tri p = bv[s.a], q = bv[s.b];
     I r = I::empty();
     ia::Tri rb = ia::Tri::False;
-    switch (s.op) {
-      case Op::Const: r = enclose<T>(s.lo, s.hi); break;
-      case Op::X: r = x; break;
-      case Op::Y: r = y; break;
-      case Op::Z: r = z; break;
-      case Op::T: r = t; break;
-      case Op::Param: {
-        const double value = params[static_cast<std::size_t>(s.iimm)];
-        r = enclose<T>(value, value);
-        break;
-      }
-      case Op::Add: r = ia::add(a, b); break;
-      case Op::Sub: r = ia::sub(a, b); break;
-      case Op::Mul: r = ia::mul(a, b); break;
-      case Op::Div: r = ia::div(a, b); break;
-      case Op::Neg: r = ia::neg(a); break;
-      case Op::Recip: r = ia::recip(a); break;
-      case Op::Sqr: r = ia::sqr(a); break;
-      case Op::Pown: r = ia::pown(a, static_cast<long>(s.iimm)); break;
-      case Op::Pow: r = ia::pow(a, b); break;
-      case Op::Sqrt: r = ia::sqrt(a); break;
-      case Op::Cbrt: r = ia::cbrt(a); break;
-      case Op::Exp: r = ia::exp(a); break;
-      case Op::Log: r = ia::log(a); break;
-      case Op::Sin: r = ia::sin(a); break;
-      case Op::Cos: r = ia::cos(a); break;
-      case Op::Tan: r = ia::tan(a); break;
-      case Op::Atan2: r = ia::atan2(a, b); break;
-      case Op::Abs: r = ia::abs(a); break;
-      case Op::Sign: r = ia::sign(a); break;
-      case Op::Min: r = ia::min(a, b); break;
-      case Op::Max: r = ia::max(a, b); break;
-      case Op::Floor: r = ia::floor(a); break;
-      case Op::Fract: r = ia::fract(a); break;
-      case Op::Mod: r = ia::mod(a, b); break;
-      case Op::Lt: rb = ia::lt(a, b); break;
-      case Op::Le: rb = ia::le(a, b); break;
-      case Op::Gt: rb = ia::gt(a, b); break;
-      case Op::Ge: rb = ia::ge(a, b); break;
-      case Op::Eq: rb = ia::eq(a, b); break;
-      case Op::Ne: rb = ia::ne(a, b); break;
-      case Op::BConst: rb = tri(s.iimm != 0); break;
-      case Op::And: rb = ia::tri_and(p, q); break;
-      case Op::Or: rb = ia::tri_or(p, q); break;
-      case Op::Not: rb = ia::tri_not(p); break;
-      case Op::Select: r = ia::select(p, b, c); break;
-      case Op::RUnion: r = ia::r_union(a, b, c); break;
-      case Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
-    }
+    interval_step(s, v[s.a], v[s.b], v[s.c], bv[s.a], bv[s.b], leaf, r, rb);
     v[i] = r;
     bv[i] = rb;
   }
