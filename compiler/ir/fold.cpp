@@ -59,8 +59,7 @@ Intervald interval_value(Op op, Intervald a, Intervald b, Intervald c, std::int6
 #define IA_TRI1(f) return Intervald::empty()
 #define IA_TRI2(f) return Intervald::empty()
 #define IA_SELECT(f) return Intervald::empty()
-#define IA_LEAF(f) return Intervald::empty()
-#define IA_TRI0(f) return Intervald::empty()
+#define IA_LEAF return Intervald::empty()
 #define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
   case Op::id:                                                                  \
     interval;
@@ -198,8 +197,7 @@ std::optional<bool> fold_compare(Op op, const ConstValue& a, const ConstValue& b
 #define IA_TRI1(f) return std::nullopt
 #define IA_TRI2(f) return std::nullopt
 #define IA_SELECT(f) return std::nullopt
-#define IA_LEAF(f) return std::nullopt
-#define IA_TRI0(f) return std::nullopt
+#define IA_LEAF return std::nullopt
 #define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
   case Op::id:                                                                  \
     interval;

@@ -10,4 +10,3 @@
 #undef IA_TRI2
 #undef IA_SELECT
 #undef IA_LEAF
-#undef IA_TRI0

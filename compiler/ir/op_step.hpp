@@ -1,21 +1,47 @@
 #pragma once
 // One op of a tape, dispatched from Ops.def's interval column: the function
 // it names is called in csg::ia (intervals: the box interpreter, the tape
-// VM's double, float and 8-lane boxes) or in csg::dual (forward-mode
-// gradients: the interpreter's and the tape VM's). The formulas live once, in
-// the runtime (csg/interval.hpp, csg/dual.hpp, which the generated kernels
-// include too), and an op added to Ops.def needs no case here.
+// VM's double, float and 8-lane boxes) or, by the same name and call, in
+// csg::dual (forward-mode gradients: the interpreter's and the tape VM's;
+// booleans are bools there). The formulas live once, in the runtime
+// (csg/interval.hpp, csg/dual.hpp, which the generated kernels include too),
+// and an op added to Ops.def needs no case here.
 //
-// Step has op and iimm. Leaf has one member function per IA_LEAF / IA_TRI0
-// name (constant, x, y, z, t, param, bconst), given the step: the evaluator's
-// inputs. The result goes to r (numbers) or rb (truths); the other is left.
+// Step has op and iimm. Leaf supplies the leaves (IA_LEAF rows), given the
+// step: constant, x, y, z, t, param (numbers) and bconst (a truth). The
+// result goes to r (numbers) or rb (truths); the other is left as it was.
 #include "compiler/ir/ir.hpp"
 #include "csg/dual.hpp"
 #include "csg/interval.hpp"
 
 namespace csg::ir {
 
-// I: ia::Interval<T> or ia::Interval8f; Tri: ia::Tri or ia::Tri8.
+constexpr bool is_leaf(Op op) {
+  switch (op) {
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  case Op::id:                                                                  \
+    return arity == 0;
+#include "compiler/ir/Ops.def"
+#undef OP
+  }
+  return false;
+}
+
+// The value of leaf `op` (a compile-time op: the dispatch instantiates it per row).
+template <Op op, class Step, class Leaf, class Num, class Truth>
+[[gnu::always_inline]] inline void leaf_step(const Step& s, const Leaf& leaf, Num& r, Truth& rb) {
+  if constexpr (op == Op::Const) r = leaf.constant(s);
+  else if constexpr (op == Op::X) r = leaf.x(s);
+  else if constexpr (op == Op::Y) r = leaf.y(s);
+  else if constexpr (op == Op::Z) r = leaf.z(s);
+  else if constexpr (op == Op::T) r = leaf.t(s);
+  else if constexpr (op == Op::Param) r = leaf.param(s);
+  else if constexpr (op == Op::BConst) rb = leaf.bconst(s);
+  else static_assert(!is_leaf(op), "a leaf op of Ops.def without a value here (and in every Leaf)");
+}
+
+// I: ia::Interval<T> or ia::Interval8f (whose overloads must be declared
+// before this header: the calls are qualified); Tri: ia::Tri or ia::Tri8.
 template <class I, class Tri, class Step, class Leaf>
 [[gnu::always_inline]] inline void interval_step(const Step& s, const I& a, const I& b, const I& c, const Tri& p,
                                                  const Tri& q, const Leaf& leaf, I& r, Tri& rb) {
@@ -24,7 +50,6 @@ template <class I, class Tri, class Step, class Leaf>
 #undef CSG_STEP_LIB
 }
 
-// Booleans are plain bools over the values.
 template <class T, class Step, class Leaf>
 [[gnu::always_inline]] inline void dual_step(const Step& s, const dual::Dual<T>& a, const dual::Dual<T>& b,
                                              const dual::Dual<T>& c, bool p, bool q, const Leaf& leaf,
