@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "compiler/ir/op_step.hpp"
 #include "compiler/support/internal_error.hpp"
 #include "csg/interval/core.hpp"
 #include "csg/interval/fp.hpp"
@@ -53,106 +54,58 @@ std::string point_call(const ir::Instr& in, bool f) {
   internal_error("cpp: no point spelling for " + std::string(ir::op_info(in.op).name));
 }
 
-// Interval ops: csg::ia has one overload set for Interval<T> and Interval8f.
-std::string interval_call(const ir::Instr& in, Flavour fl) {
-  switch (in.op) {
-    case Op::Const: return "$c";
-    case Op::BConst: return "$b";
-    case Op::Param: return "$p";
-    case Op::X: return "X";
-    case Op::Y: return "Y";
-    case Op::Z: return "Z";
-    case Op::T:
-      if (fl == Flavour::BoxD) return "csg::kernel::enclose_d(t)";
-      if (fl == Flavour::BoxF) return "csg::kernel::enclose_f(t)";
-      return "I8::broadcast(csg::kernel::enclose_f(t))";
-    case Op::Add: return "ia::add($0, $1)";
-    case Op::Sub: return "ia::sub($0, $1)";
-    case Op::Mul: return "ia::mul($0, $1)";
-    case Op::Div: return "ia::div($0, $1)";
-    case Op::Neg: return "ia::neg($0)";
-    case Op::Recip: return "ia::recip($0)";
-    case Op::Sqr: return "ia::sqr($0)";
-    case Op::Pown: return "ia::pown($0, " + int_literal(in.iimm) + ")";
-    case Op::Pow: return "ia::pow($0, $1)";
-    case Op::Sqrt: return "ia::sqrt($0)";
-    case Op::Cbrt: return "ia::cbrt($0)";
-    case Op::Exp: return "ia::exp($0)";
-    case Op::Log: return "ia::log($0)";
-    case Op::Sin: return "ia::sin($0)";
-    case Op::Cos: return "ia::cos($0)";
-    case Op::Tan: return "ia::tan($0)";
-    case Op::Atan2: return "ia::atan2($0, $1)";
-    case Op::Abs: return "ia::abs($0)";
-    case Op::Sign: return "ia::sign($0)";
-    case Op::Min: return "ia::min($0, $1)";
-    case Op::Max: return "ia::max($0, $1)";
-    case Op::Floor: return "ia::floor($0)";
-    case Op::Fract: return "ia::fract($0)";
-    case Op::Mod: return "ia::mod($0, $1)";
-    case Op::RUnion: return "ia::r_union($0, $1, $2)";
-    case Op::SmoothUnion: return "ia::smooth_union($0, $1, $2)";
-    case Op::Lt: return "ia::lt($0, $1)";
-    case Op::Le: return "ia::le($0, $1)";
-    case Op::Gt: return "ia::gt($0, $1)";
-    case Op::Ge: return "ia::ge($0, $1)";
-    case Op::Eq: return "ia::eq($0, $1)";
-    case Op::Ne: return "ia::ne($0, $1)";
-    case Op::And: return "ia::tri_and($0, $1)";
-    case Op::Or: return "ia::tri_or($0, $1)";
-    case Op::Not: return "ia::tri_not($0)";
-    case Op::Select: return "ia::select($0, $1, $2)";
+// The leaves of the interval and dual flavours (ir::leaf_step).
+struct Leaves {
+  Flavour fl;
+  bool dual;
+  std::string constant(const ir::Instr&) const { return "$c"; }
+  std::string param(const ir::Instr&) const { return "$p"; }
+  std::string bconst(const ir::Instr&) const { return "$b"; }
+  std::string x(const ir::Instr&) const { return dual ? "dual::var_x(x)" : "X"; }
+  std::string y(const ir::Instr&) const { return dual ? "dual::var_y(y)" : "Y"; }
+  std::string z(const ir::Instr&) const { return dual ? "dual::var_z(z)" : "Z"; }
+  std::string t(const ir::Instr&) const {
+    if (dual) return "dual::konst(t)";
+    if (fl == Flavour::BoxD) return "csg::kernel::enclose_d(t)";
+    if (fl == Flavour::BoxF) return "csg::kernel::enclose_f(t)";
+    return "I8::broadcast(csg::kernel::enclose_f(t))";
   }
-  internal_error("cpp: bad op");
+};
+
+// A comparison of two duals' values, from the op's C infix ("$0.v < $1.v").
+std::string value_compare(Op op) {
+  std::string s = c_like::c_point_infix(op);
+  for (const char* operand : {"$1", "$0"}) s.replace(s.find(operand), 2, std::string(operand) + ".v");
+  return s;
 }
 
-// Dual numbers (csg/dual.hpp): booleans are plain bools over the values.
-std::string dual_call(const ir::Instr& in) {
+// Interval ops (csg::ia: one overload set for Interval<T> and Interval8f) and
+// dual numbers (csg::dual), from Ops.def's interval column: each number op's
+// function has the same name in both. Dual booleans are plain bools: logic
+// and select take their C infix, comparisons compare the values.
+std::string library_call(const ir::Instr& in, Flavour fl, bool dual) {
+  const std::string lib = dual ? "dual::" : "ia::";
+  const Leaves leaf{fl, dual};
+  const auto boolean = [&](std::string call) { return dual ? c_like::c_point_infix(in.op) : lib + call; };
+#define IA_NUM1(f) return lib + #f "($0)"
+#define IA_NUM2(f) return lib + #f "($0, $1)"
+#define IA_NUM3(f) return lib + #f "($0, $1, $2)"
+#define IA_POWN(f) return lib + #f "($0, " + int_literal(in.iimm) + ")"
+#define IA_CMP(f) return dual ? value_compare(in.op) : lib + #f "($0, $1)"
+#define IA_TRI1(f) return boolean(#f "($0)")
+#define IA_TRI2(f) return boolean(#f "($0, $1)")
+#define IA_SELECT(f) return boolean(#f "($0, $1, $2)")
+#define IA_LEAF
+#define OP(id, name, arity, result, operands, commutes, infix, interval, meaning) \
+  case Op::id:                                                                  \
+    interval;                                                                   \
+    ir::leaf_step<Op::id>(in, leaf, out, out);                                  \
+    return out;
+  std::string out;
   switch (in.op) {
-    case Op::Const: return "$c";
-    case Op::BConst: return "$b";
-    case Op::Param: return "$p";
-    case Op::X: return "dual::var_x(x)";
-    case Op::Y: return "dual::var_y(y)";
-    case Op::Z: return "dual::var_z(z)";
-    case Op::T: return "dual::konst(t)";
-    case Op::Add: return "dual::add($0, $1)";
-    case Op::Sub: return "dual::sub($0, $1)";
-    case Op::Mul: return "dual::mul($0, $1)";
-    case Op::Div: return "dual::div($0, $1)";
-    case Op::Neg: return "dual::neg($0)";
-    case Op::Recip: return "dual::recip($0)";
-    case Op::Sqr: return "dual::sqr($0)";
-    case Op::Pown: return "dual::pown($0, " + int_literal(in.iimm) + ")";
-    case Op::Pow: return "dual::pow($0, $1)";
-    case Op::Sqrt: return "dual::sqrt($0)";
-    case Op::Cbrt: return "dual::cbrt($0)";
-    case Op::Exp: return "dual::exp($0)";
-    case Op::Log: return "dual::log($0)";
-    case Op::Sin: return "dual::sin($0)";
-    case Op::Cos: return "dual::cos($0)";
-    case Op::Tan: return "dual::tan($0)";
-    case Op::Atan2: return "dual::atan2($0, $1)";
-    case Op::Abs: return "dual::abs($0)";
-    case Op::Sign: return "dual::sign($0)";
-    case Op::Min: return "dual::min($0, $1)";
-    case Op::Max: return "dual::max($0, $1)";
-    case Op::Floor: return "dual::floor($0)";
-    case Op::Fract: return "dual::fract($0)";
-    case Op::Mod: return "dual::mod($0, $1)";
-    case Op::RUnion: return "dual::r_union($0, $1, $2)";
-    case Op::SmoothUnion: return "dual::smooth_union($0, $1, $2)";
-    case Op::Lt: return "$0.v < $1.v";
-    case Op::Le: return "$0.v <= $1.v";
-    case Op::Gt: return "$0.v > $1.v";
-    case Op::Ge: return "$0.v >= $1.v";
-    case Op::Eq: return "$0.v == $1.v";
-    case Op::Ne: return "$0.v != $1.v";
-    case Op::And: return "$0 && $1";
-    case Op::Or: return "$0 || $1";
-    case Op::Not: return "!$0";
-    case Op::Select: return "$0 ? $1 : $2";
+#include "compiler/ir/Ops.def"
   }
+#include "compiler/ir/ia_dispatch_undef.inc"
   internal_error("cpp: bad op");
 }
 
@@ -209,8 +162,8 @@ std::string CppTarget::type_name(ir::ValueType type, Mode) const {
 }
 
 std::string CppTarget::pattern(const ir::Instr& in, Mode) const {
-  if (flavour_ == Flavour::DualD || flavour_ == Flavour::DualF) return dual_call(in);
-  if (mode() == Mode::Interval) return interval_call(in, flavour_);
+  const bool dual = flavour_ == Flavour::DualD || flavour_ == Flavour::DualF;
+  if (dual || mode() == Mode::Interval) return library_call(in, flavour_, dual);
   const std::string infix = c_like::c_point_infix(in.op);
   return infix.empty() ? point_call(in, is_float()) : infix;
 }
