@@ -1,9 +1,10 @@
 // Interval boxes one at a time, in float or double: the interpreter's
-// BoxEvaluator formulas (compiler/ir/interpreter.cpp), plus the record of
-// which side each min, max and select took over the box.
+// dispatch (compiler/ir/op_step.hpp), plus the record of which side each
+// min, max and select took over the box.
 #include <algorithm>
 
 #include "compiler/eval/vm.hpp"
+#include "compiler/ir/op_step.hpp"
 #include "compiler/support/internal_error.hpp"
 
 namespace csg::eval {
@@ -30,6 +31,36 @@ std::uint8_t select_choice(ia::Tri p) {
   return p == ia::Tri::True ? kOperand1 : (p == ia::Tri::False ? kOperand2 : kBoth);
 }
 
+// The leaves of one box: constants as the tape's enclosures (rounded outward
+// to float for float boxes), params as the T interval around their value.
+template <class T> struct BoxLeaves {
+  using I = ia::Interval<T>;
+  I px, py, pz, pt;
+  std::span<const double> params;
+  I constant(const Instr& s) const {
+    if constexpr (std::is_same_v<T, double>) return I::of(s.lo, s.hi);
+    else return {s.flo, s.fhi};
+  }
+  I x(const Instr&) const { return px; }
+  I y(const Instr&) const { return py; }
+  I z(const Instr&) const { return pz; }
+  I t(const Instr&) const { return pt; }
+  I param(const Instr& s) const {
+    const double value = params[static_cast<std::size_t>(s.iimm)];
+    return enclose<T>(value, value);
+  }
+  ia::Tri bconst(const Instr& s) const { return s.iimm != 0 ? ia::Tri::True : ia::Tri::False; }
+};
+
+// Which side the choice instructions took over the box (before `out` is written:
+// it may share a slot with an operand).
+template <class T>
+void record_choice(const Instr& in, ia::Interval<T> a, ia::Interval<T> b, ia::Tri p, std::span<std::uint8_t> choices) {
+  if (in.op == ir::Op::Min) choices[in.ssa] = min_choice(a, b);
+  else if (in.op == ir::Op::Max) choices[in.ssa] = max_choice(a, b);
+  else if (in.op == ir::Op::Select) choices[in.ssa] = select_choice(p);
+}
+
 }  // namespace
 
 template <class T>
@@ -49,77 +80,15 @@ void Vm::boxes(const Tape& tape, render::BoxBatch<T> bb, std::span<ia::Interval<
                         "choices do not cover the tape");
   // Time rounded outward to float for float boxes, as the interpreter's Field does.
   const I t = enclose<T>(inputs.t, inputs.t);
-  const auto tri = [](bool b) { return b ? ia::Tri::True : ia::Tri::False; };
   I* v = num.data();
   ia::Tri* bv = tri_.data();
   for (std::size_t e = 0; e < out.size(); ++e) {
-    const I x = bb.x[e], y = bb.y[e], z = bb.z[e];
+    const BoxLeaves<T> leaf{bb.x[e], bb.y[e], bb.z[e], t, inputs.params};
     for (const Instr& in : tape.instrs) {
-      const I a = v[in.a], b = v[in.b], c = v[in.c];
-      const ia::Tri p = bv[in.a], q = bv[in.b];
       I r = I::empty();
       ia::Tri rb = ia::Tri::False;
-      switch (in.op) {
-        case ir::Op::Const:
-          if constexpr (std::is_same_v<T, double>) r = I::of(in.lo, in.hi);
-          else r = {in.flo, in.fhi};
-          break;
-        case ir::Op::X: r = x; break;
-        case ir::Op::Y: r = y; break;
-        case ir::Op::Z: r = z; break;
-        case ir::Op::T: r = t; break;
-        case ir::Op::Param: {
-          const double value = inputs.params[static_cast<std::size_t>(in.iimm)];
-          r = enclose<T>(value, value);
-          break;
-        }
-        case ir::Op::Add: r = ia::add(a, b); break;
-        case ir::Op::Sub: r = ia::sub(a, b); break;
-        case ir::Op::Mul: r = ia::mul(a, b); break;
-        case ir::Op::Div: r = ia::div(a, b); break;
-        case ir::Op::Neg: r = ia::neg(a); break;
-        case ir::Op::Recip: r = ia::recip(a); break;
-        case ir::Op::Sqr: r = ia::sqr(a); break;
-        case ir::Op::Pown: r = ia::pown(a, static_cast<long>(in.iimm)); break;
-        case ir::Op::Pow: r = ia::pow(a, b); break;
-        case ir::Op::Sqrt: r = ia::sqrt(a); break;
-        case ir::Op::Cbrt: r = ia::cbrt(a); break;
-        case ir::Op::Exp: r = ia::exp(a); break;
-        case ir::Op::Log: r = ia::log(a); break;
-        case ir::Op::Sin: r = ia::sin(a); break;
-        case ir::Op::Cos: r = ia::cos(a); break;
-        case ir::Op::Tan: r = ia::tan(a); break;
-        case ir::Op::Atan2: r = ia::atan2(a, b); break;
-        case ir::Op::Abs: r = ia::abs(a); break;
-        case ir::Op::Sign: r = ia::sign(a); break;
-        case ir::Op::Min:
-          r = ia::min(a, b);
-          if (record) choices[in.ssa] = min_choice(a, b);
-          break;
-        case ir::Op::Max:
-          r = ia::max(a, b);
-          if (record) choices[in.ssa] = max_choice(a, b);
-          break;
-        case ir::Op::Floor: r = ia::floor(a); break;
-        case ir::Op::Fract: r = ia::fract(a); break;
-        case ir::Op::Mod: r = ia::mod(a, b); break;
-        case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
-        case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
-        case ir::Op::Lt: rb = ia::lt(a, b); break;
-        case ir::Op::Le: rb = ia::le(a, b); break;
-        case ir::Op::Gt: rb = ia::gt(a, b); break;
-        case ir::Op::Ge: rb = ia::ge(a, b); break;
-        case ir::Op::Eq: rb = ia::eq(a, b); break;
-        case ir::Op::Ne: rb = ia::ne(a, b); break;
-        case ir::Op::BConst: rb = tri(in.iimm != 0); break;
-        case ir::Op::And: rb = ia::tri_and(p, q); break;
-        case ir::Op::Or: rb = ia::tri_or(p, q); break;
-        case ir::Op::Not: rb = ia::tri_not(p); break;
-        case ir::Op::Select:
-          r = ia::select(p, b, c);
-          if (record) choices[in.ssa] = select_choice(p);
-          break;
-      }
+      ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
+      if (record) record_choice(in, v[in.a], v[in.b], bv[in.a], choices);
       v[in.out] = r;
       bv[in.out] = rb;
     }

@@ -1,6 +1,7 @@
 // Float boxes, 8 per pass in Interval8f lanes (csg/interval_simd.hpp: AVX2
 // when this file is built with it, CSG_EVAL_AVX2). Interval8f is bit-exact
-// with Intervalf lane by lane, so this equals Vm::boxes<float>.
+// with Intervalf lane by lane, and the ops go through the same dispatch
+// (compiler/ir/op_step.hpp), so this equals Vm::boxes<float>.
 #include <algorithm>
 #include <vector>
 
@@ -8,6 +9,8 @@
 #include "compiler/support/internal_error.hpp"
 #include "csg/interval/simd_blend.hpp"
 #include "csg/interval_simd.hpp"
+// After the Interval8f overloads: the dispatch names them qualified (csg::ia::f).
+#include "compiler/ir/op_step.hpp"
 
 namespace csg::eval {
 
@@ -35,6 +38,23 @@ ia::Interval8f gather(std::span<const ia::Interval<float>> v, std::size_t start,
   }
   return ia::Interval8f::load(lo, hi);
 }
+
+// The leaves of 8 boxes: constants and params broadcast to every lane.
+struct BoxLeaves8 {
+  ia::Interval8f px, py, pz, pt;
+  std::span<const double> params;
+  ia::Tri8 yes, no;
+  ia::Interval8f constant(const Instr& s) const { return ia::Interval8f::broadcast({s.flo, s.fhi}); }
+  ia::Interval8f x(const Instr&) const { return px; }
+  ia::Interval8f y(const Instr&) const { return py; }
+  ia::Interval8f z(const Instr&) const { return pz; }
+  ia::Interval8f t(const Instr&) const { return pt; }
+  ia::Interval8f param(const Instr& s) const {
+    const double value = params[static_cast<std::size_t>(s.iimm)];
+    return ia::Interval8f::broadcast(enclose<float>(value, value));
+  }
+  ia::Tri8 bconst(const Instr& s) const { return s.iimm != 0 ? yes : no; }
+};
 }  // namespace
 
 void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Interval<float>> out,
@@ -52,63 +72,11 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
     const I8 x = gather(bb.x, start, count), y = gather(bb.y, start, count), z = gather(bb.z, start, count);
+    const BoxLeaves8 leaf{x, y, z, t, inputs.params, yes, no};
     for (const Instr& in : tape.instrs) {
-      const I8& a = v[in.a];
-      const I8& b = v[in.b];
-      const I8& c = v[in.c];
-      const ia::Tri8& p = bv[in.a];
-      const ia::Tri8& q = bv[in.b];
       I8 r = I8::empty();
       ia::Tri8 rb = no;
-      switch (in.op) {
-        case ir::Op::Const: r = I8::broadcast({in.flo, in.fhi}); break;
-        case ir::Op::X: r = x; break;
-        case ir::Op::Y: r = y; break;
-        case ir::Op::Z: r = z; break;
-        case ir::Op::T: r = t; break;
-        case ir::Op::Param: {
-          const double value = inputs.params[static_cast<std::size_t>(in.iimm)];
-          r = I8::broadcast(enclose<float>(value, value));
-          break;
-        }
-        case ir::Op::Add: r = ia::add(a, b); break;
-        case ir::Op::Sub: r = ia::sub(a, b); break;
-        case ir::Op::Mul: r = ia::mul(a, b); break;
-        case ir::Op::Div: r = ia::div(a, b); break;
-        case ir::Op::Neg: r = ia::neg(a); break;
-        case ir::Op::Recip: r = ia::recip(a); break;
-        case ir::Op::Sqr: r = ia::sqr(a); break;
-        case ir::Op::Pown: r = ia::pown(a, static_cast<long>(in.iimm)); break;
-        case ir::Op::Pow: r = ia::pow(a, b); break;
-        case ir::Op::Sqrt: r = ia::sqrt(a); break;
-        case ir::Op::Cbrt: r = ia::cbrt(a); break;
-        case ir::Op::Exp: r = ia::exp(a); break;
-        case ir::Op::Log: r = ia::log(a); break;
-        case ir::Op::Sin: r = ia::sin(a); break;
-        case ir::Op::Cos: r = ia::cos(a); break;
-        case ir::Op::Tan: r = ia::tan(a); break;
-        case ir::Op::Atan2: r = ia::atan2(a, b); break;
-        case ir::Op::Abs: r = ia::abs(a); break;
-        case ir::Op::Sign: r = ia::sign(a); break;
-        case ir::Op::Min: r = ia::min(a, b); break;
-        case ir::Op::Max: r = ia::max(a, b); break;
-        case ir::Op::Floor: r = ia::floor(a); break;
-        case ir::Op::Fract: r = ia::fract(a); break;
-        case ir::Op::Mod: r = ia::mod(a, b); break;
-        case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
-        case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
-        case ir::Op::Lt: rb = ia::lt(a, b); break;
-        case ir::Op::Le: rb = ia::le(a, b); break;
-        case ir::Op::Gt: rb = ia::gt(a, b); break;
-        case ir::Op::Ge: rb = ia::ge(a, b); break;
-        case ir::Op::Eq: rb = ia::eq(a, b); break;
-        case ir::Op::Ne: rb = ia::ne(a, b); break;
-        case ir::Op::BConst: rb = in.iimm != 0 ? yes : no; break;
-        case ir::Op::And: rb = ia::tri_and(p, q); break;
-        case ir::Op::Or: rb = ia::tri_or(p, q); break;
-        case ir::Op::Not: rb = ia::tri_not(p); break;
-        case ir::Op::Select: r = ia::select(p, b, c); break;
-      }
+      ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
       v[in.out] = r;
       bv[in.out] = rb;
     }
