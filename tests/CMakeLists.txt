@@ -3,6 +3,7 @@
 set(CSG_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+add_subdirectory(support)  # the examples as tests list, read and compile them
 add_subdirectory(unit)
 add_subdirectory(golden)
 add_subdirectory(examples)

@@ -7,8 +7,7 @@ add_executable(csg_backend_tests
   glsl_prelude_test.cpp
   glsl_selection_test.cpp
   glsl_validate_test.cpp)
-target_link_libraries(csg_backend_tests PRIVATE csg_backend_glsl csg_backend_cpp csg_gl_render_logic csg_driver GTest::gtest_main csg_defaults)
-target_compile_definitions(csg_backend_tests PRIVATE
-  CSG_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}"
-  CSG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(csg_backend_tests PRIVATE csg_backend_glsl csg_backend_cpp csg_gl_render_logic csg_driver
+  csg_test_compile GTest::gtest_main csg_defaults)
+target_compile_definitions(csg_backend_tests PRIVATE CSG_GLSLANG_VALIDATOR="${CSG_GLSLANG_VALIDATOR}")
 gtest_discover_tests(csg_backend_tests PROPERTIES LABELS backend)

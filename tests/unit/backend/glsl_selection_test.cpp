@@ -2,6 +2,7 @@
 #include <regex>
 #include <sstream>
 
+#include "tests/support/example_files.hpp"
 #include "tests/unit/backend/glsl_test_util.hpp"
 
 namespace csg::backend::glsl::testing {
@@ -160,7 +161,7 @@ TEST(GlslSelection, PowersAreEmittedPerExponentWithoutLoops) {
 }
 
 TEST(GlslSelection, EmissionIsDeterministic) {
-  const std::string path = std::string(CSG_EXAMPLES_DIR) + "/paper/fig5_sesc.csg";
+  const std::string path = test::source_path("examples/paper/fig5_sesc.csg");
   auto c1 = driver::compile_file(path, driver::CompileOptions{});
   auto c2 = driver::compile_file(path, driver::CompileOptions{});
   ASSERT_TRUE(c1->ok() && c2->ok());

@@ -1,24 +1,20 @@
 // Every emitted shader compiles: all scenes of every example, each effect
 // combination, every op, and the vertex shader (glslangValidator -S).
-#include <filesystem>
-
+#include "tests/support/compile_example.hpp"
 #include "tests/unit/backend/glsl_test_util.hpp"
 
 namespace csg::backend::glsl::testing {
 namespace {
 
 TEST(GlslValidate, EveryExampleSceneValidates) {
-  const std::filesystem::path dir = CSG_EXAMPLES_DIR;
-  ASSERT_TRUE(std::filesystem::exists(dir));
   int scenes = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    if (e.path().extension() != ".csg") continue;
-    auto c = driver::compile_file(e.path().string(), driver::CompileOptions{});
-    ASSERT_TRUE(c->ok()) << e.path();
+  for (const std::string& file : test::example_files()) {
+    auto c = test::compile_or_fail(file);
+    ASSERT_TRUE(c->ok()) << file;
     for (const auto& scene : c->module->scenes) {
       const GlslProgram p = emit_glsl(*c->module, scene, GlslOptions{});
       const Validation v = validate(complete(p), "frag");
-      EXPECT_TRUE(v.ok) << e.path() << " scene " << scene.name << "\n" << v.log;
+      EXPECT_TRUE(v.ok) << file << " scene " << scene.name << "\n" << v.log;
       ++scenes;
     }
   }
@@ -26,8 +22,7 @@ TEST(GlslValidate, EveryExampleSceneValidates) {
 }
 
 TEST(GlslValidate, EveryEffectCombinationValidates) {
-  auto c = driver::compile_file(std::string(CSG_EXAMPLES_DIR) + "/paper/fig6c_bretzel_torus_shadows.csg",
-                                driver::CompileOptions{});
+  auto c = test::compile_or_fail("examples/paper/fig6c_bretzel_torus_shadows.csg");
   ASSERT_TRUE(c->ok());
   const ir::Function* f = driver::select_scene(*c, "");
   ASSERT_NE(f, nullptr);

@@ -79,7 +79,7 @@ class SpecializePaper : public ::testing::TestWithParam<std::string> {};
 TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
   const test::Compiled c = test::compile_paper(GetParam());
   ASSERT_NE(c.fn, nullptr);
-  auto full = tape_field(*c.c->module, *c.fn, 0.25);
+  auto full = tape_field(c.module(), *c.fn, 0.25);
   std::mt19937_64 rng(23);
   int failures = 0;
   for (int i = 0; i < 60 && failures == 0; ++i) {
@@ -104,7 +104,7 @@ TEST(Specialize, PrunesThePaperScenes) {
   for (const std::string& s : test::paper_scenes()) {
     const test::Compiled c = test::compile_paper(s);
     ASSERT_NE(c.fn, nullptr);
-    auto full = tape_field(*c.c->module, *c.fn);
+    auto full = tape_field(c.module(), *c.fn);
     std::mt19937_64 rng(5);
     for (int i = 0; i < 20; ++i) {
       Box b = test::random_box(*c.fn, rng);

@@ -22,7 +22,7 @@ class PaperScene : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperScene, VmEqualsTheInterpreter) {
   const test::Compiled c = test::compile_paper(GetParam());
   ASSERT_NE(c.fn, nullptr);
-  const ir::Module& m = *c.c->module;
+  const ir::Module& m = c.module();
   const ir::Function& fn = *c.fn;
   const double t = 0.625;
   const std::vector<double> params = ir::default_params(m);

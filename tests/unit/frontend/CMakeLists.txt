@@ -7,7 +7,6 @@ add_executable(frontend_tests
   loader_test.cpp
   source_printer_test.cpp
   sandbox_test.cpp)
-target_link_libraries(frontend_tests PRIVATE csg_frontend csg_defaults GTest::gtest_main)
-target_compile_definitions(frontend_tests PRIVATE
-  CSG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples" CSG_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
+target_link_libraries(frontend_tests PRIVATE csg_frontend csg_test_examples csg_defaults GTest::gtest_main)
+target_compile_definitions(frontend_tests PRIVATE CSG_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 gtest_discover_tests(frontend_tests PROPERTIES LABELS frontend)

@@ -10,6 +10,7 @@
 #include "compiler/frontend/loader.hpp"
 #include "compiler/frontend/source_printer.hpp"
 #include "tests/fuzz/round_trip.hpp"
+#include "tests/support/example_files.hpp"
 #include "tests/unit/frontend/test_util.hpp"
 
 namespace csg::fe::test {
@@ -87,12 +88,8 @@ TEST(SourcePrinter, DeepNestingStaysWithinTheLimit) {
 
 TEST(SourcePrinter, EveryExampleAndStdlibModuleRoundTrips) {
   int files = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(CSG_EXAMPLES_DIR)) {
-    if (e.path().extension() != ".csg") continue;
-    std::ifstream in(e.path());
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_EQ(round_trip(text.str()), "") << e.path();
+  for (const std::string& file : csg::test::example_files()) {
+    EXPECT_EQ(round_trip(csg::test::read_source(file)), "") << file;
     ++files;
   }
   for (const auto& e : std::filesystem::directory_iterator(CSG_STDLIB_DIR)) {

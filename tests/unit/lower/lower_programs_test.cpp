@@ -1,13 +1,9 @@
 // Whole programs: IR size with the full stdlib imported, and every example.
-#include <filesystem>
 #include <sstream>
 
 #include "compiler/frontend/loader.hpp"
+#include "tests/support/example_files.hpp"
 #include "tests/unit/lower/lower_helpers.hpp"
-
-#ifndef CSG_EXAMPLES_DIR
-#error "CSG_EXAMPLES_DIR must name the examples/ directory"
-#endif
 
 namespace csg::test {
 namespace {
@@ -35,16 +31,13 @@ TEST(LowerSize, RepeatedUseIsShared) {
 }
 
 TEST(LowerExamples, EveryExampleLowers) {
-  const std::filesystem::path dir = CSG_EXAMPLES_DIR;
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no examples/ directory";
-  int count = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (!entry.is_regular_file() || entry.path().extension() != ".csg") continue;
-    ++count;
-    SCOPED_TRACE(entry.path().string());
+  const std::vector<std::string> files = example_files();
+  ASSERT_GE(files.size(), 30u);
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
     fe::SourceManager sources;
     fe::DiagEngine diags(sources);
-    std::optional<fe::Program> program = fe::load_program(entry.path().string(), sources, diags);
+    std::optional<fe::Program> program = fe::load_program(source_path(file), sources, diags);
     ASSERT_TRUE(program.has_value());
     std::ostringstream printed;
     if (!diags.has_errors()) {
@@ -64,7 +57,6 @@ TEST(LowerExamples, EveryExampleLowers) {
       EXPECT_NO_THROW(ir::eval_point<double>(f, 0.1, 0.2, 0.3, 0.0, params)) << f.name;
     }
   }
-  if (count == 0) GTEST_SKIP() << "examples/ holds no .csg file";
 }
 
 }  // namespace

@@ -1,0 +1,80 @@
+#include "tests/support/example_files.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace csg::test {
+namespace fs = std::filesystem;
+
+std::string source_path(const std::string& relative) { return std::string(CSG_SOURCE_DIR) + "/" + relative; }
+
+std::string read_source(const std::string& relative) {
+  std::ifstream in(source_path(relative), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+namespace {
+template <class Iterator> std::vector<std::string> csg_files(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : Iterator(source_path(dir)))
+    if (e.is_regular_file() && e.path().extension() == ".csg")
+      out.push_back(fs::relative(e.path(), source_path("")).string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+std::vector<std::string> example_files() { return csg_files<fs::recursive_directory_iterator>("examples"); }
+std::vector<std::string> paper_files() { return csg_files<fs::directory_iterator>("examples/paper"); }
+
+std::string ExampleScene::id() const {
+  std::string s = file.substr(0, file.size() - 4) + "_" + scene;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+std::vector<ExampleScene> example_scenes() {
+  const std::regex decl(R"(^scene\s+([A-Za-z_][A-Za-z0-9_]*))");
+  const std::string flags_tag = "// render-flags:", skip_tag = "// render-skip:";
+  std::vector<ExampleScene> out;
+  for (const std::string& f : example_files()) {
+    std::istringstream in(read_source(f));
+    std::string line, flags, skip;
+    std::vector<ExampleScene> scenes;
+    while (std::getline(in, line)) {
+      std::smatch m;
+      if (line.rfind(flags_tag, 0) == 0) flags = line.substr(flags_tag.size());
+      if (line.rfind(skip_tag, 0) == 0) skip += " " + line.substr(skip_tag.size()) + " ";
+      if (std::regex_search(line, m, decl)) scenes.push_back({f, m[1], "", false});
+    }
+    for (ExampleScene& s : scenes) {  // the tags hold for the whole file, wherever they stand
+      s.render_flags = flags;
+      s.render_skip = skip.find(" " + s.scene + " ") != std::string::npos;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+std::vector<ExampleScene> rendered_example_scenes() {
+  std::vector<ExampleScene> out = example_scenes();
+  std::erase_if(out, [](const ExampleScene& e) { return e.render_skip; });
+  return out;
+}
+
+std::vector<ExampleScene> paper_main_scenes() {
+  const std::vector<std::string> paper = paper_files();
+  std::vector<ExampleScene> out;
+  for (const ExampleScene& e : example_scenes())
+    if (e.scene == "main" && std::find(paper.begin(), paper.end(), e.file) != paper.end()) out.push_back(e);
+  return out;
+}
+
+}  // namespace csg::test
