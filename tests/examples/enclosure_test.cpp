@@ -10,7 +10,7 @@
 #include <random>
 
 #include "compiler/ir/interpreter.hpp"
-#include "tests/examples/example_files.hpp"
+#include "tests/support/compile_example.hpp"
 
 namespace csg::test {
 namespace {

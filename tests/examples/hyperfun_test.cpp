@@ -9,7 +9,7 @@
 #include <random>
 
 #include "compiler/ir/interpreter.hpp"
-#include "tests/examples/example_files.hpp"
+#include "tests/support/compile_example.hpp"
 #include "tests/examples/hyperfun_formulas.hpp"
 
 namespace csg::test {
