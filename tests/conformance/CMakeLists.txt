@@ -4,7 +4,6 @@ add_executable(conformance_test
   backend.cpp scenes.cpp probe.cpp analytic.cpp
   examples_test.cpp agreement_test.cpp analytic_test.cpp extremes_test.cpp effects_test.cpp r_union_test.cpp
   constants_test.cpp)
-target_link_libraries(conformance_test PRIVATE csg_driver GTest::gtest_main csg_defaults)
-target_compile_definitions(conformance_test PRIVATE CSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(conformance_test PRIVATE csg_test_compile csg_driver GTest::gtest_main csg_defaults)
 # Renders are cached per process: one ctest entry per test, run in parallel.
 gtest_discover_tests(conformance_test PROPERTIES LABELS conformance DISCOVERY_TIMEOUT 60)

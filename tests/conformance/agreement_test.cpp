@@ -108,7 +108,7 @@ TEST_P(Agreement, GlslMatchesTheReference) {
   Scene s = compile_example(ex.file, ex.scene);
   ASSERT_NE(s.fn, nullptr);
   driver::SceneJob job = job_for(s, kSize);
-  job.effects = ex.effects;  // shares case 1's renders; effects keep geometry (case 5)
+  job.effects = effects_of(ex);  // shares case 1's renders; effects keep geometry (case 5)
   expect_agreement(ex.id(), job, "example|" + ex.id());
 }
 

@@ -23,7 +23,7 @@ TEST_P(ExampleRenders, KeepTheImageContract) {
   Scene s = compile_example(ex.file, ex.scene);
   ASSERT_NE(s.fn, nullptr);
   driver::SceneJob job = job_for(s, kSize);
-  job.effects = ex.effects;
+  job.effects = effects_of(ex);
   const Rendered& r = cached_render(b, "example|" + ex.id(), job);
   const image::Image& img = r.img;
   ASSERT_EQ(img.width, kSize);
@@ -68,7 +68,7 @@ std::string name(const ::testing::TestParamInfo<Param>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleRenders,
-                         ::testing::Combine(::testing::ValuesIn(all_backends()), ::testing::ValuesIn(example_scenes())),
+                         ::testing::Combine(::testing::ValuesIn(all_backends()), ::testing::ValuesIn(rendered_example_scenes())),
                          name);
 
 }  // namespace

@@ -4,32 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace csg::conformance {
-namespace {
 
-std::string source_path(const std::string& relative) { return std::string(CSG_SOURCE_DIR) + "/" + relative; }
-
-Scene finish(std::unique_ptr<driver::Compilation> c, const std::string& what, const std::string& scene) {
-  Scene s;
-  s.comp = std::move(c);
-  if (s.comp->ok()) s.fn = driver::select_scene(*s.comp, scene);
-  if (!s.comp->ok() || !s.fn) {
-    std::ostringstream os;
-    s.comp->diags.print(os);
-    ADD_FAILURE() << what << " does not compile:\n" << os.str();
-    s.fn = nullptr;
-  }
-  return s;
-}
-
-render::Effects parse_flags(const std::string& line) {
+render::Effects effects_of(const ExampleScene& e) {
   render::Effects fx;
-  std::istringstream in(line);
+  std::istringstream in(e.render_flags);
   std::string w;
   while (in >> w) {
     if (w == "--shadows") fx.shadows = true;
@@ -39,56 +20,10 @@ render::Effects parse_flags(const std::string& line) {
   return fx;
 }
 
-}  // namespace
-
-Scene compile_text(const std::string& text, const std::string& scene) {
-  return finish(driver::compile_text("conformance.csg", text, {}), text, scene);
-}
+Scene compile_text(const std::string& text, const std::string& scene) { return test::compile_text_scene(text, scene); }
 
 Scene compile_example(const std::string& relative, const std::string& scene) {
-  return finish(driver::compile_file(source_path(relative), {}), relative, scene);
-}
-
-std::string ExampleScene::id() const {
-  std::string s = file.substr(0, file.size() - 4) + "_" + scene;
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
-}
-
-std::vector<ExampleScene> example_scenes() {
-  namespace fs = std::filesystem;
-  std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(source_path("examples")))
-    if (e.is_regular_file() && e.path().extension() == ".csg")
-      files.push_back(fs::relative(e.path(), source_path("")).string());
-  std::sort(files.begin(), files.end());
-  // Scene names by their declarations, so listing the tests compiles nothing.
-  const std::regex decl(R"(^scene\s+([A-Za-z_][A-Za-z0-9_]*))");
-  std::vector<ExampleScene> out;
-  for (const std::string& f : files) {
-    std::ifstream in(source_path(f));
-    std::string line;
-    render::Effects fx;
-    std::string skip;  // "// render-skip: A B": scenes too costly to render here (checked otherwise)
-    while (std::getline(in, line)) {
-      std::smatch m;
-      if (line.rfind("// render-flags:", 0) == 0) fx = parse_flags(line.substr(16));
-      if (line.rfind("// render-skip:", 0) == 0) skip += " " + line.substr(15) + " ";
-      if (std::regex_search(line, m, decl) && skip.find(" " + m[1].str() + " ") == std::string::npos)
-        out.push_back({f, m[1], fx});
-    }
-  }
-  return out;
-}
-
-std::vector<ExampleScene> paper_main_scenes() {
-  std::vector<ExampleScene> out;
-  for (const ExampleScene& e : example_scenes())
-    if (e.file.rfind("examples/paper/", 0) == 0 && e.file.find("primitives/") == std::string::npos &&
-        e.scene == "main")
-      out.push_back(e);
-  return out;
+  return test::compile_scene(relative, scene);
 }
 
 driver::SceneJob job_for(const Scene& s, int size, double eps) {

@@ -1,40 +1,30 @@
 #pragma once
 // Scenes for the conformance cases: .csg text or example files compiled to
 // IR, the jobs that frame them, and exact ray intersections to test against.
-#include <memory>
 #include <optional>
-#include <ostream>
 #include <string>
-#include <vector>
 
 #include "compiler/driver/driver.hpp"
 #include "compiler/driver/render_setup.hpp"
 #include "runtime/render/reference/ray_cast.hpp"
 #include "runtime/render/core/render_job.hpp"
+#include "tests/support/compile_example.hpp"
 
 namespace csg::conformance {
 
-struct Scene {
-  std::unique_ptr<driver::Compilation> comp;
-  const ir::Function* fn = nullptr;
-  const ir::Module& module() const { return *comp->module; }
-};
+using Scene = test::CompiledScene;
 
 // ADD_FAILUREs (fn stays null) when it does not compile.
 Scene compile_text(const std::string& text, const std::string& scene = "main");
 Scene compile_example(const std::string& relative, const std::string& scene);
 
-// Every scene of every .csg under examples/, with the effects its
-// `// render-flags:` line asks for (--shadows, --reflections N, --transparency A).
-struct ExampleScene {
-  std::string file;  // relative to the source dir
-  std::string scene;
-  render::Effects effects;
-  std::string id() const;  // a gtest-safe name
-};
-inline void PrintTo(const ExampleScene& e, std::ostream* os) { *os << e.id(); }  // readable ctest names
-std::vector<ExampleScene> example_scenes();
-std::vector<ExampleScene> paper_main_scenes();  // examples/paper/*.csg, scene main
+// The example scenes (tests/support: listing, render-flags, render-skip).
+using test::ExampleScene;
+using test::paper_main_scenes;
+using test::rendered_example_scenes;
+// The effects its file's `// render-flags:` line asks for (--shadows,
+// --reflections N, --transparency A).
+render::Effects effects_of(const ExampleScene& e);
 
 driver::SceneJob job_for(const Scene& s, int size, double eps = 0x1p-16);
 
