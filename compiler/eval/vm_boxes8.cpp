@@ -1,6 +1,7 @@
 // Float boxes, 8 per pass in Interval8f lanes (csg/interval_simd.hpp: AVX2
 // when this file is built with it, CSG_EVAL_AVX2). Interval8f is bit-exact
-// with Intervalf lane by lane, so this equals Vm::boxes<float>.
+// with Intervalf lane by lane, and the ops go through the same dispatch
+// (compiler/ir/op_step.hpp), so this equals Vm::boxes<float>.
 #include <algorithm>
 #include <vector>
 
@@ -8,6 +9,8 @@
 #include "compiler/support/internal_error.hpp"
 #include "csg/interval/simd_blend.hpp"
 #include "csg/interval_simd.hpp"
+// After the Interval8f overloads: the dispatch names them qualified (csg::ia::f).
+#include "compiler/ir/op_step.hpp"
 
 namespace csg::eval {
 
@@ -36,18 +39,71 @@ ia::Interval8f gather(std::span<const ia::Interval<float>> v, std::size_t start,
   return ia::Interval8f::load(lo, hi);
 }
 
-// The per-lane (libm-based) ops on a short pass: only the first `count`
-// lanes are computed; the rest repeat the last one, as every value of the
-// pass does (its lanes past count repeat the last box). The same bits as the
-// full 8-lane op at a fraction of the cost (a renderer's packets are often
-// part full, its region boxes one box).
-template <class F> ia::Interval8f per_lane(std::size_t count, ia::Interval8f x, ia::Interval8f y, F f) {
+// The leaves of 8 boxes: constants and params broadcast to every lane.
+struct BoxLeaves8 {
+  ia::Interval8f px, py, pz, pt;
+  std::span<const double> params;
+  ia::Tri8 yes, no;
+  ia::Interval8f constant(const Instr& s) const { return ia::Interval8f::broadcast({s.flo, s.fhi}); }
+  ia::Interval8f x(const Instr&) const { return px; }
+  ia::Interval8f y(const Instr&) const { return py; }
+  ia::Interval8f z(const Instr&) const { return pz; }
+  ia::Interval8f t(const Instr&) const { return pt; }
+  ia::Interval8f param(const Instr& s) const {
+    const double value = params[static_cast<std::size_t>(s.iimm)];
+    return ia::Interval8f::broadcast(enclose<float>(value, value));
+  }
+  ia::Tri8 bconst(const Instr& s) const { return s.iimm != 0 ? yes : no; }
+};
+
+// Whether Interval8f computes the op lane by lane with the scalar Intervalf
+// code (csg/interval_simd.hpp: the libm-based functions, sign, fract, mod).
+constexpr bool lane_by_lane(ir::Op op) {
+  switch (op) {
+    case ir::Op::Pown: case ir::Op::Pow: case ir::Op::Cbrt: case ir::Op::Exp: case ir::Op::Log:
+    case ir::Op::Sin: case ir::Op::Cos: case ir::Op::Tan: case ir::Op::Atan2: case ir::Op::Sign:
+    case ir::Op::Fract: case ir::Op::Mod: case ir::Op::Asin: case ir::Op::Acos: case ir::Op::Atan:
+    case ir::Op::Sinh: case ir::Op::Cosh: case ir::Op::Tanh: case ir::Op::Trunc: case ir::Op::Log10:
+      return true;
+    case ir::Op::Const: case ir::Op::X: case ir::Op::Y: case ir::Op::Z: case ir::Op::T: case ir::Op::Param:
+    case ir::Op::Add: case ir::Op::Sub: case ir::Op::Mul: case ir::Op::Div: case ir::Op::Neg:
+    case ir::Op::Recip: case ir::Op::Sqr: case ir::Op::Sqrt: case ir::Op::Abs: case ir::Op::Min:
+    case ir::Op::Max: case ir::Op::Floor: case ir::Op::Ceil: case ir::Op::Lt: case ir::Op::Le:
+    case ir::Op::Gt: case ir::Op::Ge: case ir::Op::Eq: case ir::Op::Ne: case ir::Op::BConst:
+    case ir::Op::And: case ir::Op::Or: case ir::Op::Not: case ir::Op::Select: case ir::Op::RUnion:
+    case ir::Op::SmoothUnion:
+      return false;
+  }
+  return false;
+}
+
+// The leaves of a scalar step: lane_by_lane ops have operands, never leaves.
+struct NoLeaves {
+  [[noreturn]] static void reached() { throw InternalError("vm boxes8: a leaf in a lane-by-lane step"); }
+  ia::Intervalf constant(const Instr&) const { reached(); }
+  ia::Intervalf x(const Instr&) const { reached(); }
+  ia::Intervalf y(const Instr&) const { reached(); }
+  ia::Intervalf z(const Instr&) const { reached(); }
+  ia::Intervalf t(const Instr&) const { reached(); }
+  ia::Intervalf param(const Instr&) const { reached(); }
+  ia::Tri bconst(const Instr&) const { reached(); }
+};
+
+// A lane-by-lane op on a short pass: only the first `count` lanes are
+// computed; the rest repeat the last one, as every value of the pass does
+// (its lanes past count repeat the last box). The same bits as the full op at
+// a fraction of the cost (a renderer's packets are often part full, its
+// region boxes one box).
+ia::Interval8f short_pass(const Instr& in, std::size_t count, ia::Interval8f x, ia::Interval8f y) {
   float l[kLanes], h[kLanes], m[kLanes], n[kLanes];
   x.store(l, h);
   y.store(m, n);
   for (std::size_t i = 0; i < static_cast<std::size_t>(kLanes); ++i) {
     if (i < count) {
-      const ia::Intervalf r = f(ia::Intervalf{l[i], h[i]}, ia::Intervalf{m[i], n[i]});
+      const ia::Intervalf a{l[i], h[i]}, b{m[i], n[i]};
+      ia::Intervalf r = ia::Intervalf::empty();
+      ia::Tri rb = ia::Tri::False;
+      ir::interval_step(in, a, b, a, rb, rb, NoLeaves{}, r, rb);
       l[i] = r.lo;
       h[i] = r.hi;
     } else {
@@ -74,77 +130,13 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
     const I8 x = gather(bb.x, start, count), y = gather(bb.y, start, count), z = gather(bb.z, start, count);
+    const BoxLeaves8 leaf{x, y, z, t, inputs.params, yes, no};
     const bool full = count == static_cast<std::size_t>(kLanes);
     for (const Instr& in : tape.instrs) {
-      const I8& a = v[in.a];
-      const I8& b = v[in.b];
-      const I8& c = v[in.c];
-      const ia::Tri8& p = bv[in.a];
-      const ia::Tri8& q = bv[in.b];
       I8 r = I8::empty();
       ia::Tri8 rb = no;
-      switch (in.op) {
-        case ir::Op::Const: r = I8::broadcast({in.flo, in.fhi}); break;
-        case ir::Op::X: r = x; break;
-        case ir::Op::Y: r = y; break;
-        case ir::Op::Z: r = z; break;
-        case ir::Op::T: r = t; break;
-        case ir::Op::Param: {
-          const double value = inputs.params[static_cast<std::size_t>(in.iimm)];
-          r = I8::broadcast(enclose<float>(value, value));
-          break;
-        }
-        case ir::Op::Add: r = ia::add(a, b); break;
-        case ir::Op::Sub: r = ia::sub(a, b); break;
-        case ir::Op::Mul: r = ia::mul(a, b); break;
-        case ir::Op::Div: r = ia::div(a, b); break;
-        case ir::Op::Neg: r = ia::neg(a); break;
-        case ir::Op::Recip: r = ia::recip(a); break;
-        case ir::Op::Sqr: r = ia::sqr(a); break;
-        case ir::Op::Pown: {
-          const long e = static_cast<long>(in.iimm);
-          r = full ? ia::pown(a, e) : per_lane(count, a, a, [e](ia::Intervalf u, ia::Intervalf) { return ia::pown(u, e); });
-          break;
-        }
-        case ir::Op::Pow: r = full ? ia::pow(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::pow(u, w); }); break;
-        case ir::Op::Sqrt: r = ia::sqrt(a); break;
-        case ir::Op::Cbrt: r = full ? ia::cbrt(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::cbrt(u); }); break;
-        case ir::Op::Exp: r = full ? ia::exp(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::exp(u); }); break;
-        case ir::Op::Log: r = full ? ia::log(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::log(u); }); break;
-        case ir::Op::Sin: r = full ? ia::sin(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::sin(u); }); break;
-        case ir::Op::Cos: r = full ? ia::cos(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::cos(u); }); break;
-        case ir::Op::Tan: r = full ? ia::tan(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::tan(u); }); break;
-        case ir::Op::Atan2: r = full ? ia::atan2(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::atan2(u, w); }); break;
-        case ir::Op::Abs: r = ia::abs(a); break;
-        case ir::Op::Sign: r = full ? ia::sign(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::sign(u); }); break;
-        case ir::Op::Min: r = ia::min(a, b); break;
-        case ir::Op::Max: r = ia::max(a, b); break;
-        case ir::Op::Floor: r = ia::floor(a); break;
-        case ir::Op::Fract: r = full ? ia::fract(a) : per_lane(count, a, a, [](ia::Intervalf u, ia::Intervalf) { return ia::fract(u); }); break;
-        case ir::Op::Mod: r = full ? ia::mod(a, b) : per_lane(count, a, b, [](ia::Intervalf u, ia::Intervalf w) { return ia::mod(u, w); }); break;
-        case ir::Op::RUnion: r = ia::r_union(a, b, c); break;
-        case ir::Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
-        case ir::Op::Asin: r = ia::asin(a); break;
-        case ir::Op::Acos: r = ia::acos(a); break;
-        case ir::Op::Atan: r = ia::atan(a); break;
-        case ir::Op::Sinh: r = ia::sinh(a); break;
-        case ir::Op::Cosh: r = ia::cosh(a); break;
-        case ir::Op::Tanh: r = ia::tanh(a); break;
-        case ir::Op::Ceil: r = ia::ceil(a); break;
-        case ir::Op::Trunc: r = ia::trunc(a); break;
-        case ir::Op::Log10: r = ia::log10(a); break;
-        case ir::Op::Lt: rb = ia::lt(a, b); break;
-        case ir::Op::Le: rb = ia::le(a, b); break;
-        case ir::Op::Gt: rb = ia::gt(a, b); break;
-        case ir::Op::Ge: rb = ia::ge(a, b); break;
-        case ir::Op::Eq: rb = ia::eq(a, b); break;
-        case ir::Op::Ne: rb = ia::ne(a, b); break;
-        case ir::Op::BConst: rb = in.iimm != 0 ? yes : no; break;
-        case ir::Op::And: rb = ia::tri_and(p, q); break;
-        case ir::Op::Or: rb = ia::tri_or(p, q); break;
-        case ir::Op::Not: rb = ia::tri_not(p); break;
-        case ir::Op::Select: r = ia::select(p, b, c); break;
-      }
+      if (!full && lane_by_lane(in.op)) r = short_pass(in, count, v[in.a], v[in.b]);
+      else ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
       v[in.out] = r;
       bv[in.out] = rb;
     }

@@ -1,11 +1,13 @@
 #include "compiler/ir/interpreter.hpp"
 
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include "compiler/ir/liveness.hpp"
+#include "compiler/ir/op_step.hpp"
 #include "compiler/ir/scalar_ops.hpp"
 #include "compiler/support/internal_error.hpp"
 
@@ -115,15 +117,6 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
       case Op::Select: r = a != 0 ? b : c; break;
       case Op::RUnion: r = scalar::r_union(a, b, c); break;
       case Op::SmoothUnion: r = scalar::smooth_union(a, b, c); break;
-      case Op::Asin: r = std::asin(a); break;
-      case Op::Acos: r = std::acos(a); break;
-      case Op::Atan: r = std::atan(a); break;
-      case Op::Sinh: r = std::sinh(a); break;
-      case Op::Cosh: r = std::cosh(a); break;
-      case Op::Tanh: r = std::tanh(a); break;
-      case Op::Ceil: r = std::ceil(a); break;
-      case Op::Trunc: r = std::trunc(a); break;
-      case Op::Log10: r = std::log10(a); break;
     }
     v[i] = r;
   }
@@ -135,131 +128,37 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
 template <class T>
 GradientEvaluator<T>::GradientEvaluator(const Function& fn) : tape_(compile_tape(fn)), slots_(tape_.steps.size()) {}
 
+namespace {
+// The gradient evaluator's leaves: x, y, z vary, t and params are constants.
+template <class T> struct DualLeaves {
+  T px, py, pz, pt;
+  std::span<const double> params;
+  dual::Dual<T> constant(const Tape::Step& s) const { return dual::konst(static_cast<T>(s.imm)); }
+  dual::Dual<T> x(const Tape::Step&) const { return dual::var_x(px); }
+  dual::Dual<T> y(const Tape::Step&) const { return dual::var_y(py); }
+  dual::Dual<T> z(const Tape::Step&) const { return dual::var_z(pz); }
+  dual::Dual<T> t(const Tape::Step&) const { return dual::konst(pt); }
+  dual::Dual<T> param(const Tape::Step& s) const {
+    return dual::konst(static_cast<T>(params[static_cast<std::size_t>(s.iimm)]));
+  }
+  bool bconst(const Tape::Step& s) const { return s.iimm != 0; }
+};
+}  // namespace
+
 template <class T>
 Gradient<T> GradientEvaluator<T>::eval(T x, T y, T z, T t, std::span<const double> params) {
   check_params(tape_, params);
+  using D = dual::Dual<T>;  // the slots' Dual has its layout; booleans are 0/1 values there
   Dual* v = slots_.data();
-  // k * d, with 0 * anything = 0 so a constant operand's zero derivative
-  // does not turn into NaN where k is infinite.
-  const auto scale = [](const Dual& d, T k, T value) {
-    const auto m = [k](T e) { return e == T(0) ? T(0) : e * k; };
-    return Dual{value, m(d.dx), m(d.dy), m(d.dz)};
-  };
-  const auto sum = [](const Dual& p, const Dual& q, T value) {
-    return Dual{value, p.dx + q.dx, p.dy + q.dy, p.dz + q.dz};
-  };
-  const auto konst = [](T value) { return Dual{value, 0, 0, 0}; };
-  const auto truth = [](bool b) { return Dual{b ? T(1) : T(0), 0, 0, 0}; };
+  const DualLeaves<T> leaf{x, y, z, t, params};
   for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
     const Tape::Step& s = tape_.steps[i];
-    const Dual a = v[s.a], b = v[s.b], c = v[s.c];
-    Dual r;
-    switch (s.op) {
-      case Op::Const: r = konst(static_cast<T>(s.imm)); break;
-      case Op::X: r = {x, 1, 0, 0}; break;
-      case Op::Y: r = {y, 0, 1, 0}; break;
-      case Op::Z: r = {z, 0, 0, 1}; break;
-      case Op::T: r = konst(t); break;
-      case Op::Param: r = konst(static_cast<T>(params[static_cast<std::size_t>(s.iimm)])); break;
-      case Op::Add: r = sum(a, b, a.v + b.v); break;
-      case Op::Sub: r = sum(a, scale(b, T(-1), 0), a.v - b.v); break;
-      case Op::Mul: r = sum(scale(a, b.v, 0), scale(b, a.v, 0), a.v * b.v); break;
-      case Op::Div: {
-        const T q = a.v / b.v;
-        r = sum(scale(a, T(1) / b.v, 0), scale(b, -q / b.v, 0), q);
-        break;
-      }
-      case Op::Neg: r = scale(a, T(-1), -a.v); break;
-      case Op::Recip: r = scale(a, T(-1) / (a.v * a.v), T(1) / a.v); break;
-      case Op::Sqr: r = scale(a, T(2) * a.v, a.v * a.v); break;
-      case Op::Pown:
-        r = scale(a, s.iimm == 0 ? T(0) : static_cast<T>(s.iimm) * scalar::pown(a.v, s.iimm - 1),
-                  scalar::pown(a.v, s.iimm));
-        break;
-      case Op::Pow: {
-        // d(a^b) = b a^(b-1) da + a^b ln(a) db; each term only where its operand varies.
-        const T p = scalar::pow(a.v, b.v);
-        r = sum(scale(a, b.v * scalar::pow(a.v, b.v - T(1)), 0), scale(b, p * std::log(a.v), 0), p);
-        break;
-      }
-      case Op::Sqrt: {
-        const T q = std::sqrt(a.v);
-        r = scale(a, T(1) / (T(2) * q), q);
-        break;
-      }
-      case Op::Cbrt: {
-        const T q = std::cbrt(a.v);
-        r = scale(a, T(1) / (T(3) * q * q), q);
-        break;
-      }
-      case Op::Exp: {
-        const T e = std::exp(a.v);
-        r = scale(a, e, e);
-        break;
-      }
-      case Op::Log: r = scale(a, T(1) / a.v, std::log(a.v)); break;
-      case Op::Sin: r = scale(a, std::cos(a.v), std::sin(a.v)); break;
-      case Op::Cos: r = scale(a, -std::sin(a.v), std::cos(a.v)); break;
-      case Op::Tan: {
-        const T q = std::tan(a.v);
-        r = scale(a, T(1) + q * q, q);
-        break;
-      }
-      case Op::Atan2: {
-        // atan2(a, b): d = (b da - a db) / (a^2 + b^2)
-        const T den = a.v * a.v + b.v * b.v;
-        r = sum(scale(a, b.v / den, 0), scale(b, -a.v / den, 0), scalar::atan2(a.v, b.v));
-        break;
-      }
-      case Op::Abs: r = scale(a, a.v > 0 ? T(1) : a.v < 0 ? T(-1) : T(0), std::abs(a.v)); break;
-      case Op::Sign: r = konst(scalar::sign(a.v)); break;
-      case Op::Min: r = b.v < a.v ? b : a; r.v = scalar::min(a.v, b.v); break;
-      case Op::Max: r = b.v > a.v ? b : a; r.v = scalar::max(a.v, b.v); break;
-      case Op::Floor: r = konst(std::floor(a.v)); break;
-      case Op::Fract: r = a; r.v = scalar::fract(a.v); break;
-      case Op::Mod: r = sum(a, scale(b, -std::floor(a.v / b.v), 0), scalar::mod(a.v, b.v)); break;
-      case Op::Lt: r = truth(a.v < b.v); break;
-      case Op::Le: r = truth(a.v <= b.v); break;
-      case Op::Gt: r = truth(a.v > b.v); break;
-      case Op::Ge: r = truth(a.v >= b.v); break;
-      case Op::Eq: r = truth(a.v == b.v); break;
-      case Op::Ne: r = truth(a.v != b.v); break;
-      case Op::BConst: r = truth(s.iimm != 0); break;
-      case Op::And: r = truth(a.v != 0 && b.v != 0); break;
-      case Op::Or: r = truth(a.v != 0 || b.v != 0); break;
-      case Op::Not: r = truth(a.v == 0); break;
-      case Op::Select: r = a.v != 0 ? b : c; break;
-      case Op::RUnion: {
-        // s = sqrt(|R|), R = (a - c b)^2 + (1 - c^2) b^2: dR/da = 2 (a - c b),
-        // dR/db = 2 (b - c a), dR/dc = -2 a b; at s = 0 the radical's terms
-        // are taken as 0, as the expanded form's dual numbers do.
-        const T al = c.v, d = a.v - al * b.v;
-        const T raw = d * d + (T(1) - al * al) * (b.v * b.v);
-        const T sq = std::sqrt(std::abs(raw)), den = T(1) + al;
-        const T k = sq == T(0) ? T(0) : (raw < 0 ? T(-1) : T(1)) / sq;
-        const T f = scalar::r_union(a.v, b.v, al);
-        r = sum(sum(scale(a, (T(1) - k * d) / den, 0), scale(b, (T(1) - k * (b.v - al * a.v)) / den, 0), 0),
-                scale(c, (k * a.v * b.v - f) / den, 0), f);
-        break;
-      }
-      case Op::SmoothUnion: {
-        // df/da = h, df/db = 1 - h, df/dk = -h (1 - h).
-        const T h = scalar::smooth_union_h(a.v, b.v, c.v);
-        r = sum(sum(scale(a, h, 0), scale(b, T(1) - h, 0), 0), scale(c, -h * (T(1) - h), 0),
-                scalar::smooth_union(a.v, b.v, c.v));
-        break;
-      }
-      case Op::Asin: r = scale(a, T(1) / std::sqrt(T(1) - a.v * a.v), std::asin(a.v)); break;
-      case Op::Acos: r = scale(a, T(-1) / std::sqrt(T(1) - a.v * a.v), std::acos(a.v)); break;
-      case Op::Atan: r = scale(a, T(1) / (T(1) + a.v * a.v), std::atan(a.v)); break;
-      case Op::Sinh: r = scale(a, std::cosh(a.v), std::sinh(a.v)); break;
-      case Op::Cosh: r = scale(a, std::sinh(a.v), std::cosh(a.v)); break;
-      case Op::Tanh: r = scale(a, T(1) - std::tanh(a.v) * std::tanh(a.v), std::tanh(a.v)); break;
-      case Op::Ceil: r = konst(std::ceil(a.v)); break;
-      case Op::Trunc: r = konst(std::trunc(a.v)); break;
-      case Op::Log10: r = scale(a, T(1) / (a.v * T(2.30258509299404568402)), std::log10(a.v)); break;
-    }
-    v[i] = r;
+    D r = dual::konst(T(0));
+    bool rb = false;
+    dual_step(s, std::bit_cast<D>(v[s.a]), std::bit_cast<D>(v[s.b]), std::bit_cast<D>(v[s.c]), v[s.a].v != 0,
+              v[s.b].v != 0, leaf, r, rb);
+    if (rb) r = dual::konst(T(1));  // a truth: true is 1; false, the 0 r starts as
+    v[i] = std::bit_cast<Dual>(r);
   }
   const Dual& f = v[tape_.field];
   return {f.dx, f.dy, f.dz, f.v};
@@ -271,76 +170,37 @@ template <class T>
 BoxEvaluator<T>::BoxEvaluator(const Function& fn)
     : tape_(compile_tape(fn)), num_(tape_.steps.size(), I::entire()), bool_(tape_.steps.size()) {}
 
+namespace {
+// The box evaluator's leaves: constants and params as the T intervals around
+// their real values.
+template <class T> struct BoxLeaves {
+  using I = ia::Interval<T>;
+  I px, py, pz, pt;
+  std::span<const double> params;
+  I constant(const Tape::Step& s) const { return enclose<T>(s.lo, s.hi); }
+  I x(const Tape::Step&) const { return px; }
+  I y(const Tape::Step&) const { return py; }
+  I z(const Tape::Step&) const { return pz; }
+  I t(const Tape::Step&) const { return pt; }
+  I param(const Tape::Step& s) const {
+    const double value = params[static_cast<std::size_t>(s.iimm)];
+    return enclose<T>(value, value);
+  }
+  ia::Tri bconst(const Tape::Step& s) const { return s.iimm != 0 ? ia::Tri::True : ia::Tri::False; }
+};
+}  // namespace
+
 template <class T>
 typename BoxEvaluator<T>::I BoxEvaluator<T>::eval(I x, I y, I z, I t, std::span<const double> params) {
   check_params(tape_, params);
   I* v = num_.data();
   ia::Tri* bv = bool_.data();
-  const auto tri = [](bool b) { return b ? ia::Tri::True : ia::Tri::False; };
+  const BoxLeaves<T> leaf{x, y, z, t, params};
   for (std::size_t i = 0; i < tape_.steps.size(); ++i) {
     const Tape::Step& s = tape_.steps[i];
-    const I a = v[s.a], b = v[s.b], c = v[s.c];
-    const ia::Tri p = bv[s.a], q = bv[s.b];
     I r = I::empty();
     ia::Tri rb = ia::Tri::False;
-    switch (s.op) {
-      case Op::Const: r = enclose<T>(s.lo, s.hi); break;
-      case Op::X: r = x; break;
-      case Op::Y: r = y; break;
-      case Op::Z: r = z; break;
-      case Op::T: r = t; break;
-      case Op::Param: {
-        const double value = params[static_cast<std::size_t>(s.iimm)];
-        r = enclose<T>(value, value);
-        break;
-      }
-      case Op::Add: r = ia::add(a, b); break;
-      case Op::Sub: r = ia::sub(a, b); break;
-      case Op::Mul: r = ia::mul(a, b); break;
-      case Op::Div: r = ia::div(a, b); break;
-      case Op::Neg: r = ia::neg(a); break;
-      case Op::Recip: r = ia::recip(a); break;
-      case Op::Sqr: r = ia::sqr(a); break;
-      case Op::Pown: r = ia::pown(a, static_cast<long>(s.iimm)); break;
-      case Op::Pow: r = ia::pow(a, b); break;
-      case Op::Sqrt: r = ia::sqrt(a); break;
-      case Op::Cbrt: r = ia::cbrt(a); break;
-      case Op::Exp: r = ia::exp(a); break;
-      case Op::Log: r = ia::log(a); break;
-      case Op::Sin: r = ia::sin(a); break;
-      case Op::Cos: r = ia::cos(a); break;
-      case Op::Tan: r = ia::tan(a); break;
-      case Op::Atan2: r = ia::atan2(a, b); break;
-      case Op::Abs: r = ia::abs(a); break;
-      case Op::Sign: r = ia::sign(a); break;
-      case Op::Min: r = ia::min(a, b); break;
-      case Op::Max: r = ia::max(a, b); break;
-      case Op::Floor: r = ia::floor(a); break;
-      case Op::Fract: r = ia::fract(a); break;
-      case Op::Mod: r = ia::mod(a, b); break;
-      case Op::Lt: rb = ia::lt(a, b); break;
-      case Op::Le: rb = ia::le(a, b); break;
-      case Op::Gt: rb = ia::gt(a, b); break;
-      case Op::Ge: rb = ia::ge(a, b); break;
-      case Op::Eq: rb = ia::eq(a, b); break;
-      case Op::Ne: rb = ia::ne(a, b); break;
-      case Op::BConst: rb = tri(s.iimm != 0); break;
-      case Op::And: rb = ia::tri_and(p, q); break;
-      case Op::Or: rb = ia::tri_or(p, q); break;
-      case Op::Not: rb = ia::tri_not(p); break;
-      case Op::Select: r = ia::select(p, b, c); break;
-      case Op::RUnion: r = ia::r_union(a, b, c); break;
-      case Op::SmoothUnion: r = ia::smooth_union(a, b, c); break;
-      case Op::Asin: r = ia::asin(a); break;
-      case Op::Acos: r = ia::acos(a); break;
-      case Op::Atan: r = ia::atan(a); break;
-      case Op::Sinh: r = ia::sinh(a); break;
-      case Op::Cosh: r = ia::cosh(a); break;
-      case Op::Tanh: r = ia::tanh(a); break;
-      case Op::Ceil: r = ia::ceil(a); break;
-      case Op::Trunc: r = ia::trunc(a); break;
-      case Op::Log10: r = ia::log10(a); break;
-    }
+    interval_step(s, v[s.a], v[s.b], v[s.c], bv[s.a], bv[s.b], leaf, r, rb);
     v[i] = r;
     bv[i] = rb;
   }
