@@ -102,6 +102,15 @@ PointResult<T> PointEvaluator<T>::eval(T x, T y, T z, T t, std::span<const doubl
       case Op::Min: r = scalar::min(a, b); break;
       case Op::Max: r = scalar::max(a, b); break;
       case Op::Floor: r = std::floor(a); break;
+      case Op::Asin: r = std::asin(a); break;
+      case Op::Acos: r = std::acos(a); break;
+      case Op::Atan: r = std::atan(a); break;
+      case Op::Sinh: r = std::sinh(a); break;
+      case Op::Cosh: r = std::cosh(a); break;
+      case Op::Tanh: r = std::tanh(a); break;
+      case Op::Ceil: r = std::ceil(a); break;
+      case Op::Trunc: r = std::trunc(a); break;
+      case Op::Log10: r = std::log10(a); break;
       case Op::Fract: r = scalar::fract(a); break;
       case Op::Mod: r = scalar::mod(a, b); break;
       case Op::Lt: r = truth(a < b); break;

@@ -129,7 +129,7 @@ TEST_P(Agreement, EmbreeIsTheReferenceBitForBit) {
   Scene s = compile_example(ex.file, ex.scene);
   ASSERT_NE(s.fn, nullptr);
   driver::SceneJob job = job_for(s, kBitsSize);
-  job.effects = ex.effects;
+  job.effects = effects_of(ex);
   const Rendered e = embree_backend().render(job);
   const Rendered r = reference_backend().render(job);
   ASSERT_EQ(e.img.width, kBitsSize);

@@ -7,11 +7,11 @@
 #include <bit>
 #include <cstdint>
 
-#include <GL/osmesa.h>
 
 #include "runtime/render/gl/egl_library.hpp"
 #include "runtime/render/gl/gl_binding.hpp"
 #include "runtime/render/gl/gl_draw.hpp"
+#include "runtime/render/gl/osmesa_library.hpp"
 #include "tests/render_gl/test_shaders.hpp"
 
 namespace csg::render::gl {
@@ -48,7 +48,7 @@ TEST(GlApiNames, RoundTrip) {
 
 // The viewer's route: a context someone else made current (here OSMesa's),
 // adopted through its GetProcAddress, draws like the one that made it.
-GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(osmesa_library().GetProcAddress(name)); }
 GlProc no_proc(const char*) { return nullptr; }
 
 TEST(GlContexts, AdoptsTheCurrentContext) {

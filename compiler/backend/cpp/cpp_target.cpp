@@ -35,6 +35,15 @@ std::string point_call(const ir::Instr& in, bool f) {
     case Op::Min: return "csg::point::min($0, $1)";
     case Op::Max: return "csg::point::max($0, $1)";
     case Op::Floor: return "std::floor($0)";
+    case Op::Asin: return "std::asin($0)";
+    case Op::Acos: return "std::acos($0)";
+    case Op::Atan: return "std::atan($0)";
+    case Op::Sinh: return "std::sinh($0)";
+    case Op::Cosh: return "std::cosh($0)";
+    case Op::Tanh: return "std::tanh($0)";
+    case Op::Ceil: return "std::ceil($0)";
+    case Op::Trunc: return "std::trunc($0)";
+    case Op::Log10: return "std::log10($0)";
     case Op::Fract: return "csg::point::fract($0)";
     case Op::Mod: return "csg::point::mod($0, $1)";
     case Op::RUnion: return "csg::point::r_union($0, $1, $2)";
