@@ -1,3 +1,4 @@
 add_subdirectory(interval)
 add_subdirectory(emit_cpp)  # emit_cpp_times: what csgc compile --emit cpp costs per scene
 add_subdirectory(eval)
+add_subdirectory(bounds)  # bounds_times: what ir::prove_bounds costs per paper scene

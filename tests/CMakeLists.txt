@@ -61,8 +61,8 @@ add_test(NAME vm_cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cl
                              $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:csg_image_probe>)
 set_tests_properties(vm_cli PROPERTIES LABELS "cli;vm")
 # --sandbox DIR on every command; every malformed flag value exits 2; the docs' examples and limits;
-# compile --emit cpp's two files and its errors.
-foreach(csg_cli_test sandbox_cli option_values docs compile_cpp)
+# compile --emit cpp's two files and its errors; check --bounds (bounds_cli).
+foreach(csg_cli_test sandbox_cli option_values docs compile_cpp bounds_cli)
   add_test(NAME ${csg_cli_test} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/${csg_cli_test}_test.py
                                         $<TARGET_FILE:csgc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(${csg_cli_test} PROPERTIES LABELS cli)

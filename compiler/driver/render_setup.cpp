@@ -5,6 +5,7 @@
 
 #include "compiler/driver/numbers.hpp"
 #include "compiler/driver/renderers.hpp"
+#include "compiler/driver/scene_bounds.hpp"
 #include "compiler/ir/interpreter.hpp"
 #include "compiler/ir/printer.hpp"
 
@@ -69,6 +70,24 @@ std::optional<double> parse_eps(const std::string& text) {
   return v;
 }
 
+namespace {
+
+// A scene without bounds is cast in its proven box (an empty shape keeps the
+// default box: nothing is there to frame); its warnings go to err.
+void use_proven_bounds(Compilation& c, const ir::Function& scene, const SceneJob& job, std::ostream& err) {
+  const std::size_t seen = c.diags.warnings().size();
+  const ir::ProvenBounds proven = prove_scene_bounds(c, scene, job.t, job.params);
+  for (std::size_t i = seen; i < c.diags.warnings().size(); ++i) c.diags.print(err, c.diags.warnings()[i]);
+  if (proven.empty) return;
+  ir::Function& fn = c.module->scenes[static_cast<std::size_t>(&scene - c.module->scenes.data())];
+  for (int k = 0; k < 3; ++k) {
+    fn.bounds_lo[k] = proven.box.lo[k];
+    fn.bounds_hi[k] = proven.box.hi[k];
+  }
+}
+
+}  // namespace
+
 std::optional<SceneJob> make_job(Compilation& c, const RenderRequest& a, std::ostream& err) {
   const ir::Function* scene = select_scene(c, a.scene);
   if (!scene) {
@@ -100,6 +119,7 @@ std::optional<SceneJob> make_job(Compilation& c, const RenderRequest& a, std::os
     return std::nullopt;
   }
   job.params = std::move(*params);
+  if (!scene->bounds_declared) use_proven_bounds(c, *scene, job, err);
   job.camera = render::default_camera(scene->bounds_lo, scene->bounds_hi, job.width, job.height);
   if (!a.camera.empty()) {
     auto cam = render::parse_camera(a.camera, job.camera, error);

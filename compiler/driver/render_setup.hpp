@@ -56,7 +56,9 @@ struct SceneJob : render::RenderJob {
 // A job for `scene` framed by the default camera at size x size (tests, tools).
 SceneJob scene_job(const ir::Module& module, const ir::Function& scene, int width, int height);
 
-// Fills the job for the selected scene of a compiled file.
+// Fills the job for the selected scene of a compiled file. A scene that
+// declares no bounds gets its proven box (scene_bounds.hpp) written into
+// c.module, so every renderer casts in it; its warnings are printed to err.
 std::optional<SceneJob> make_job(Compilation& c, const RenderRequest& r, std::ostream& err);
 
 // A compiled file and the job for its selected scene, with the renderer

@@ -34,6 +34,10 @@ Diagnostic& DiagEngine::error(DiagKind kind, Span span, std::string message) {
   return diags_.back();
 }
 
+void DiagEngine::warning(DiagKind kind, Span span, std::string message) {
+  warnings_.push_back(Diagnostic{kind, span, std::move(message), {}, true});
+}
+
 namespace {
 
 // The source line, then a caret line: tabs copied so the caret aligns, '^' at
@@ -66,7 +70,7 @@ void print_header(std::ostream& out, const SourceManager& sources, Span span, co
 }  // namespace
 
 void DiagEngine::print(std::ostream& out, const Diagnostic& d) const {
-  print_header(out, sources_, d.span, "error", d.message);
+  print_header(out, sources_, d.span, d.warning ? "warning" : "error", d.message);
   out << " [" << diag_kind_name(d.kind) << "]\n";
   if (d.span.file < sources_.size()) print_snippet(out, sources_.file(d.span.file), d.span);
   for (const Note& n : d.notes) {
@@ -78,6 +82,10 @@ void DiagEngine::print(std::ostream& out, const Diagnostic& d) const {
 
 void DiagEngine::print(std::ostream& out) const {
   for (const Diagnostic& d : diags_) print(out, d);
+}
+
+void DiagEngine::print_warnings(std::ostream& out) const {
+  for (const Diagnostic& d : warnings_) print(out, d);
 }
 
 }  // namespace csg::fe

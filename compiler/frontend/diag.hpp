@@ -28,6 +28,7 @@ struct Diagnostic {
   Span span;
   std::string message;
   std::vector<Note> notes;
+  bool warning = false;  // printed as "warning:"; never makes has_errors()
 };
 
 class DiagEngine {
@@ -37,6 +38,11 @@ class DiagEngine {
   // Records an error. After max_errors, one TooManyErrors is recorded and the
   // rest are dropped (callers may keep going; the parser stops early).
   Diagnostic& error(DiagKind kind, Span span, std::string message);
+
+  // Records a warning: kept apart from the errors (warnings(), print_warnings).
+  void warning(DiagKind kind, Span span, std::string message);
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  void print_warnings(std::ostream& out) const;
 
   bool has_errors() const { return !diags_.empty(); }
   std::size_t error_count() const { return diags_.size(); }
@@ -53,6 +59,7 @@ class DiagEngine {
   std::size_t max_errors_;
   bool limit_reached_ = false;
   std::vector<Diagnostic> diags_;
+  std::vector<Diagnostic> warnings_;
   Diagnostic dropped_{};  // returned for errors past the limit, so callers can still add notes
 };
 

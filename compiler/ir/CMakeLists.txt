@@ -6,7 +6,8 @@ add_library(csg_ir STATIC
   verifier.cpp
   fold.cpp
   liveness.cpp
-  interpreter.cpp)
+  interpreter.cpp
+  bounds.cpp)
 target_include_directories(csg_ir PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csg_ir PUBLIC csg_support csg_runtime_headers csg_render_core PRIVATE csg_defaults)
 

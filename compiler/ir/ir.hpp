@@ -66,6 +66,9 @@ struct Function {
   std::string name;  // the scene name
   double bounds_lo[3] = {-2, -2, -2};
   double bounds_hi[3] = {2, 2, 2};
+  // The source gave the bounds; without them the driver proves a box
+  // (compiler/ir/bounds.hpp) and the IR text prints none.
+  bool bounds_declared = false;
   // Operands precede their users (instrs are in a topological order).
   std::vector<Instr> instrs;
   ValueId field = 0;

@@ -308,6 +308,7 @@ class Parser {
       if (scene_names_.count(fn.name)) fail(name_tok, "duplicate scene '" + fn.name + "'");
       if (is_word("bounds")) {
         next();
+        fn.bounds_declared = true;
         expect_punct('(');
         for (int i = 0; i < 6; ++i) {
           if (i) expect_punct(',');

@@ -59,10 +59,14 @@ void print_instr(std::ostream& os, const Module& m, const Instr& in, std::size_t
 }  // namespace
 
 void print_function(std::ostream& os, const Module& m, const Function& fn) {
-  os << "scene " << fn.name << " bounds(";
-  for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_lo[i]) << ", ";
-  for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_hi[i]) << (i < 2 ? ", " : "");
-  os << ") {\n";
+  os << "scene " << fn.name;
+  if (fn.bounds_declared) {
+    os << " bounds(";
+    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_lo[i]) << ", ";
+    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_hi[i]) << (i < 2 ? ", " : "");
+    os << ")";
+  }
+  os << " {\n";
   for (std::size_t i = 0; i < fn.instrs.size(); ++i) print_instr(os, m, fn.instrs[i], i);
   os << "  field %" << fn.field << "\n  material %" << fn.material << "\n";
   if (fn.surface != fn.field) os << "  surface %" << fn.surface << "\n";  // only where it differs

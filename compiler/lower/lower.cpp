@@ -45,6 +45,7 @@ void Lowerer::lower_scene(const fe::SceneItem& scene, std::size_t module) {
     auto lo = constant_value(*scene.bounds_lo, module, 3, "the bounds of '" + scene.name + "'");
     auto hi = constant_value(*scene.bounds_hi, module, 3, "the bounds of '" + scene.name + "'");
     if (lo && hi) {
+      fn.bounds_declared = true;
       for (std::size_t a = 0; a < 3; ++a) {
         fn.bounds_lo[a] = (*lo)[a];
         fn.bounds_hi[a] = (*hi)[a];

@@ -103,6 +103,7 @@ class Reader {
     }
     if (diags_.has_errors()) return std::nullopt;
     fn_.name = "main";
+    fn_.bounds_declared = true;  // docs/vm.md: [-1, 1]^3
     for (int a = 0; a < 3; ++a) {
       fn_.bounds_lo[a] = -1;
       fn_.bounds_hi[a] = 1;

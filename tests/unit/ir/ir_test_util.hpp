@@ -48,7 +48,7 @@ inline bool same_module(const Module& a, const Module& b) {
   for (std::size_t s = 0; s < a.scenes.size(); ++s) {
     const Function &f = a.scenes[s], &g = b.scenes[s];
     if (f.name != g.name || f.field != g.field || f.material != g.material ||
-        f.instrs.size() != g.instrs.size())
+        f.instrs.size() != g.instrs.size() || f.bounds_declared != g.bounds_declared)
       return false;
     for (int k = 0; k < 3; ++k)
       if (!same_bits(f.bounds_lo[k], g.bounds_lo[k]) || !same_bits(f.bounds_hi[k], g.bounds_hi[k])) return false;
