@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "runtime/render/core/ray_clip.hpp"
+#include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
 #include "runtime/render/core/work_threads.hpp"
 #include "runtime/render/cpu/packet_caster.hpp"
@@ -87,19 +88,8 @@ class Worker final : public SurfaceTracer {
       ++stats.capped_primary;
     }
     std::optional<SurfaceHit> hit;
-    if (r.hit) {
-      hit = surface_hit(*field_, *s_.scene, s_.setup, r.ray, r.t);
-      img.depth[index] = static_cast<float>(hit->t);
-      img.normal[3 * index + 0] = static_cast<float>(hit->n.x);
-      img.normal[3 * index + 1] = static_cast<float>(hit->n.y);
-      img.normal[3 * index + 2] = static_cast<float>(hit->n.z);
-      img.material[index] = hit->material;
-      img.rgba[4 * index + 3] = 1;
-    }
-    const Vec3 c = shade_pixel(*this, *s_.scene, *s_.job, s_.setup, r.ray, hit);
-    img.rgba[4 * index + 0] = static_cast<float>(c.x);
-    img.rgba[4 * index + 1] = static_cast<float>(c.y);
-    img.rgba[4 * index + 2] = static_cast<float>(c.z);
+    if (r.hit) hit = surface_hit(*field_, *s_.scene, s_.setup, r.ray, r.t);
+    write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, r.ray, hit));
   }
 
   const Shared& s_;

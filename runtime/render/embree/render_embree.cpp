@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
 #include "runtime/render/core/work_threads.hpp"
 #include "runtime/render/embree/embree_caster.hpp"
@@ -91,18 +92,7 @@ class Worker final : public SurfaceTracer {
     const std::optional<SurfaceHit> hit = record(ray, h, caster_.interval_evals());
     ++stats.primary_rays;
     stats.capped_primary += stats.capped_rays - capped_before;
-    if (hit) {
-      img.depth[index] = static_cast<float>(hit->t);
-      img.normal[3 * index + 0] = static_cast<float>(hit->n.x);
-      img.normal[3 * index + 1] = static_cast<float>(hit->n.y);
-      img.normal[3 * index + 2] = static_cast<float>(hit->n.z);
-      img.material[index] = hit->material;
-      img.rgba[4 * index + 3] = 1;
-    }
-    const Vec3 c = shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit);
-    img.rgba[4 * index + 0] = static_cast<float>(c.x);
-    img.rgba[4 * index + 1] = static_cast<float>(c.y);
-    img.rgba[4 * index + 2] = static_cast<float>(c.z);
+    write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit));
   }
 
   const Shared& s_;

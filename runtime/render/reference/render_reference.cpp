@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/render/reference/ray_cast.hpp"
+#include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
 #include "runtime/render/core/work_threads.hpp"
 
@@ -46,18 +47,7 @@ class Tracer final : public SurfaceTracer {
     const std::optional<SurfaceHit> hit = trace(ray, 0, s_.job->eps);
     ++stats.primary_rays;
     stats.capped_primary += stats.capped_rays - capped_before;
-    if (hit) {
-      img.depth[index] = static_cast<float>(hit->t);
-      img.normal[3 * index + 0] = static_cast<float>(hit->n.x);
-      img.normal[3 * index + 1] = static_cast<float>(hit->n.y);
-      img.normal[3 * index + 2] = static_cast<float>(hit->n.z);
-      img.material[index] = hit->material;
-      img.rgba[4 * index + 3] = 1;
-    }
-    const Vec3 acc = shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit);
-    img.rgba[4 * index + 0] = static_cast<float>(acc.x);
-    img.rgba[4 * index + 1] = static_cast<float>(acc.y);
-    img.rgba[4 * index + 2] = static_cast<float>(acc.z);
+    write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit));
   }
 
  private:
