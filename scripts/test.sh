@@ -23,10 +23,16 @@ cmake --build --preset fuzz -j "$jobs" --target fuzz_parser fuzz_compile fuzz_vm
 # Seeds: the kept corpus (tests/fuzz/corpus/TARGET, minimized by
 # scripts/fuzz-corpus.sh), the malformed catalogue and the examples. New
 # finds go to build/fuzz/corpus-TARGET (the first directory), never the repo.
+# A hang is an input over the timeout: 5 s for the parser; 30 s for the whole
+# compiler, whose seed examples/hyperfun/arrays.csg (a 200-segment convolution
+# curve through every pass, GLSL and C++) takes 6-12 s under the fuzzer's
+# instrumentation.
 for target in fuzz_parser fuzz_compile; do
   finds="build/fuzz/corpus-$target"
   mkdir -p "$finds"
-  "./build/fuzz/tests/fuzz/$target" -max_total_time="$secs" -timeout=5 -max_len=4096 \
+  timeout=5
+  [ "$target" = fuzz_compile ] && timeout=30
+  "./build/fuzz/tests/fuzz/$target" -max_total_time="$secs" -timeout="$timeout" -max_len=4096 \
     -dict=tests/fuzz/csg.dict "$finds" "tests/fuzz/corpus/${target#fuzz_}" tests/malformed examples
 done
 # .vm files: seeded with their own catalogue and the models of tests/data/vm.
