@@ -8,6 +8,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +33,24 @@ namespace csg::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Every library loaded once the window's context exists (libGL's vendor
+// library, the Mesa driver it opened) stays loaded for the process's life:
+// GL drivers do not survive being unloaded (runtime/render/gl never closes
+// OSMesa's either), and glfwTerminate's dlclose would otherwise leave their
+// allocations past exit with no module to name (LeakSanitizer's suppressions
+// of Mesa, tests/lsan.supp, match by module).
+void keep_loaded_libraries() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0') {
+          void* h = dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+          if (h != nullptr) dlclose(h);  // drops only our reference: the library stays, marked NODELETE
+        }
+        return 0;
+      },
+      nullptr);
+}
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
@@ -226,6 +247,7 @@ bool Viewer::open_window() {
     return false;
   }
   glfwMakeContextCurrent(glfw_.window);
+  keep_loaded_libraries();
   glfwSwapInterval(script_ ? 0 : 1);
   try {
     session_ = std::make_unique<render::gl::GlSession>(&glfwGetProcAddress, "GLFW window");
