@@ -99,17 +99,6 @@ class Worker final : public SurfaceTracer {
   std::vector<TileRay> rays_;
 };
 
-void add(CpuStats& total, const CpuStats& part) {
-  total.rays += part.rays;
-  total.primary_rays += part.primary_rays;
-  total.interval_evals += part.interval_evals;
-  total.region_evals += part.region_evals;
-  total.regions_culled += part.regions_culled;
-  total.specializations += part.specializations;
-  total.capped_rays += part.capped_rays;
-  total.capped_primary += part.capped_primary;
-}
-
 }  // namespace
 
 image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options,
@@ -135,7 +124,7 @@ image::Image render_cpu(const Field& field, const SceneDesc& scene, const Render
 
   if (stats) {
     for (const auto& w : workers)
-      if (w) add(*stats, w->stats);
+      if (w) stats->add(w->stats);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;

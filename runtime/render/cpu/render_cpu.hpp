@@ -9,6 +9,7 @@
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/core/field.hpp"
+#include "runtime/render/core/ray_stats.hpp"
 #include "runtime/render/core/render_job.hpp"
 #include "runtime/render/core/scene.hpp"
 
@@ -24,16 +25,17 @@ struct CpuOptions {
   bool float_boxes = false;
 };
 
-struct CpuStats {
-  double seconds = 0;
-  std::int64_t rays = 0;  // every ray cast: primary, shadow, reflected, transparency layers
-  std::int64_t primary_rays = 0;
-  std::int64_t interval_evals = 0;  // per-ray segment evaluations (what max_steps caps)
+struct CpuStats : RayStats {
   std::int64_t region_evals = 0;    // (tile, depth segment) box evaluations
   std::int64_t regions_culled = 0;  // of those, proved empty
   std::int64_t specializations = 0;
-  std::int64_t capped_rays = 0;
-  std::int64_t capped_primary = 0;
+
+  void add(const CpuStats& part) {
+    RayStats::add(part);
+    region_evals += part.region_evals;
+    regions_culled += part.regions_culled;
+    specializations += part.specializations;
+  }
 };
 
 // An empty Image (0x0) when the scene has no materials or the size is below 1.

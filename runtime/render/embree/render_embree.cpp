@@ -100,14 +100,6 @@ class Worker final : public SurfaceTracer {
   EmbreeCaster caster_;
 };
 
-void add(EmbreeStats& total, const EmbreeStats& part) {
-  total.rays += part.rays;
-  total.primary_rays += part.primary_rays;
-  total.interval_evals += part.interval_evals;
-  total.capped_rays += part.capped_rays;
-  total.capped_primary += part.capped_primary;
-}
-
 }  // namespace
 
 image::Image render_embree(const Field& field, const SceneDesc& scene, const RenderJob& job,
@@ -136,7 +128,7 @@ image::Image render_embree(const Field& field, const SceneDesc& scene, const Ren
 
   if (stats) {
     for (const auto& w : workers)
-      if (w) add(*stats, w->stats);
+      if (w) stats->add(w->stats);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;

@@ -10,6 +10,7 @@
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/core/field.hpp"
+#include "runtime/render/core/ray_stats.hpp"
 #include "runtime/render/core/render_job.hpp"
 #include "runtime/render/core/scene.hpp"
 
@@ -20,14 +21,7 @@ struct EmbreeOptions {
   bool packets = true;   // primary rays 8 at a time (rtcIntersect8); off: rtcIntersect1 per ray
 };
 
-struct EmbreeStats {
-  double seconds = 0;  // scene build and render
-  std::int64_t rays = 0;  // every ray cast: primary, shadow, reflected, transparency layers
-  std::int64_t primary_rays = 0;
-  std::int64_t interval_evals = 0;
-  std::int64_t capped_rays = 0;
-  std::int64_t capped_primary = 0;
-};
+using EmbreeStats = RayStats;  // seconds: scene build and render
 
 // An empty Image (0x0) when the scene has no materials or the size is below 1.
 // job.params may be empty or shorter (the scene's defaults fill the rest).

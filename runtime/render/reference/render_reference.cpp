@@ -62,14 +62,6 @@ class Tracer final : public SurfaceTracer {
   RayCaster caster_;
 };
 
-void add(RenderStats& total, const RenderStats& part) {
-  total.rays += part.rays;
-  total.primary_rays += part.primary_rays;
-  total.interval_evals += part.interval_evals;
-  total.capped_rays += part.capped_rays;
-  total.capped_primary += part.capped_primary;
-}
-
 }  // namespace
 
 image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job, RenderStats* stats,
@@ -96,7 +88,7 @@ image::Image render_reference(const Field& field, const SceneDesc& scene, const 
 
   if (stats) {
     for (const auto& t : tracers)
-      if (t) add(*stats, t->stats);
+      if (t) stats->add(t->stats);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;

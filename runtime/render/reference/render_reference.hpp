@@ -7,19 +7,13 @@
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/core/field.hpp"
+#include "runtime/render/core/ray_stats.hpp"
 #include "runtime/render/core/scene.hpp"
 #include "runtime/render/core/render_job.hpp"
 
 namespace csg::render {
 
-struct RenderStats {
-  double seconds = 0;
-  std::int64_t rays = 0;          // every ray cast: primary, shadow, reflected, transparency layers
-  std::int64_t primary_rays = 0;
-  std::int64_t interval_evals = 0;
-  std::int64_t capped_rays = 0;   // rays answered by the max_steps cap
-  std::int64_t capped_primary = 0;
-};
+using RenderStats = RayStats;
 
 // An empty Image (0x0) when the scene has no materials or the size is below 1.
 // job.params may be empty (the scene's defaults) or shorter (defaults fill
