@@ -1,7 +1,6 @@
 # The cpu renderer (runtime/render/cpu) over the interpreter's Field.
 add_executable(render_cpu_test cpu_renderer_test.cpp)
-target_link_libraries(render_cpu_test PRIVATE csg_render_cpu csg_driver csg_ir_field GTest::gtest_main csg_defaults)
-target_compile_definitions(render_cpu_test PRIVATE CSG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(render_cpu_test PRIVATE csg_test_compile csg_render_cpu csg_driver csg_ir_field GTest::gtest_main csg_defaults)
 gtest_discover_tests(render_cpu_test PROPERTIES LABELS render)
 
 # ThreadSanitizer: the renderer's and render/core's sources built into one

@@ -16,24 +16,16 @@
 #include "runtime/render/cpu/packet_caster.hpp"
 #include "runtime/render/cpu/render_cpu.hpp"
 
+#include "tests/support/compile_example.hpp"
+
 namespace csg::render {
 namespace {
 
-struct Compiled {
-  std::unique_ptr<driver::Compilation> compilation;
-  const ir::Function* fn = nullptr;
-};
+using Compiled = test::CompiledScene;
 
-Compiled compile(const std::string& relative) {
-  Compiled c;
-  c.compilation = driver::compile_file(std::string(CSG_SOURCE_DIR) + "/" + relative, {});
-  EXPECT_TRUE(c.compilation->ok()) << relative;
-  if (c.compilation->ok()) c.fn = driver::select_scene(*c.compilation, "main");
-  EXPECT_NE(c.fn, nullptr) << relative;
-  return c;
-}
+Compiled compile(const std::string& relative) { return test::compile_scene(relative, "main"); }
 
-driver::SceneJob job_of(const Compiled& c, int w, int h) { return driver::scene_job(*c.compilation->module, *c.fn, w, h); }
+driver::SceneJob job_of(const Compiled& c, int w, int h) { return driver::scene_job(*c.comp->module, *c.fn, w, h); }
 
 void expect_same_bits(const image::Image& a, const image::Image& b, const std::string& what) {
   ASSERT_EQ(a.width, b.width) << what;
@@ -83,7 +75,7 @@ TEST(CpuRenderer, FloatPacketsGiveTheHitsOfSingleRays) {
   Compiled c = compile("examples/paper/fig7_tangle_sphere.csg");
   ASSERT_NE(c.fn, nullptr);
   const driver::SceneJob job = job_of(c, 32, 32);
-  const SceneDesc desc = ir::describe_scene(*c.compilation->module, *c.fn);
+  const SceneDesc desc = ir::describe_scene(*c.comp->module, *c.fn);
   const CameraFrame frame = camera_frame(job.camera);
   for (driver::CpuEval eval : {driver::CpuEval::Vm, driver::CpuEval::Interp}) {
     const auto field = driver::cpu_field(job, eval);
@@ -251,9 +243,9 @@ TEST(CpuRenderer, SpecializedFieldsAreUsedOnlyInsideTheirRegion) {
   Compiled c = compile("examples/paper/fig7_tangle_sphere.csg");
   ASSERT_NE(c.fn, nullptr);
   const driver::SceneJob job = job_of(c, 40, 40);
-  const SceneDesc desc = ir::describe_scene(*c.compilation->module, *c.fn);
+  const SceneDesc desc = ir::describe_scene(*c.comp->module, *c.fn);
   int violations = 0, specializations = 0;
-  RegionCheckingField field(ir::interpreter_field(*c.compilation->module, *c.fn), nullptr, &violations,
+  RegionCheckingField field(ir::interpreter_field(*c.comp->module, *c.fn), nullptr, &violations,
                             &specializations);
   CpuOptions on, off;
   on.threads = off.threads = 1;

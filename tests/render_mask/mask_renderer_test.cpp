@@ -15,22 +15,14 @@
 #include "compiler/ir/interpreter_field.hpp"
 #include "runtime/render/mask/render_mask.hpp"
 
+#include "tests/support/compile_example.hpp"
+
 namespace csg::render {
 namespace {
 
-struct Compiled {
-  std::unique_ptr<driver::Compilation> compilation;
-  const ir::Function* fn = nullptr;
-};
+using Compiled = test::CompiledScene;
 
-Compiled compile(const std::string& relative) {
-  Compiled c;
-  c.compilation = driver::compile_file(std::string(CSG_SOURCE_DIR) + "/" + relative, {});
-  EXPECT_TRUE(c.compilation->ok()) << relative;
-  if (c.compilation->ok()) c.fn = driver::select_scene(*c.compilation, "main");
-  EXPECT_NE(c.fn, nullptr) << relative;
-  return c;
-}
+Compiled compile(const std::string& relative) { return test::compile_scene(relative, "main"); }
 
 // The pixel centres, written out here rather than taken from the renderer.
 double centre_x(int i, int w) { return -1.0 + (2.0 * i + 1.0) / w; }
@@ -72,8 +64,8 @@ TEST_P(MaskAgainstPoints, EveryEvaluatorAndSwitch) {
   const Case& k = GetParam();
   Compiled c = compile(k.file);
   ASSERT_NE(c.fn, nullptr);
-  const driver::SceneJob job = driver::scene_job(*c.compilation->module, *c.fn, k.w, k.h);
-  auto reference = ir::interpreter_field(*c.compilation->module, *c.fn, 0, {});
+  const driver::SceneJob job = driver::scene_job(*c.comp->module, *c.fn, k.w, k.h);
+  auto reference = ir::interpreter_field(*c.comp->module, *c.fn, 0, {});
   for (driver::CpuEval eval : {driver::CpuEval::Auto, driver::CpuEval::Interp})
     for (bool specialize : {true, false})
       for (int tile : {256, 7}) {
@@ -102,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(Models, MaskAgainstPoints,
 TEST(MaskRenderer, SameBitsForAnyThreadCount) {
   Compiled c = compile("tests/data/vm/hi.vm");
   ASSERT_NE(c.fn, nullptr);
-  const driver::SceneJob job = driver::scene_job(*c.compilation->module, *c.fn, 200, 120);
+  const driver::SceneJob job = driver::scene_job(*c.comp->module, *c.fn, 200, 120);
   MaskOptions o;
   o.tile = 16;
   o.threads = 1;
@@ -116,7 +108,7 @@ TEST(MaskRenderer, SameBitsForAnyThreadCount) {
 TEST(MaskRenderer, EmptySize) {
   Compiled c = compile("tests/data/vm/quarter.vm");
   ASSERT_NE(c.fn, nullptr);
-  auto f = ir::interpreter_field(*c.compilation->module, *c.fn, 0, {});
+  auto f = ir::interpreter_field(*c.comp->module, *c.fn, 0, {});
   EXPECT_EQ(render_mask(*f, 0, 10).inside.size(), 0u);
 }
 
@@ -175,7 +167,7 @@ class RegionCheckingField final : public Field {
 TEST(MaskRenderer, SpecializedFieldsStayInTheirRegion) {
   Compiled c = compile("tests/data/vm/hi.vm");
   ASSERT_NE(c.fn, nullptr);
-  RegionCheckingField f(ir::interpreter_field(*c.compilation->module, *c.fn, 0, {}), nullptr);
+  RegionCheckingField f(ir::interpreter_field(*c.comp->module, *c.fn, 0, {}), nullptr);
   MaskOptions o;
   o.specialize_min = 1;
   o.threads = 2;
