@@ -11,6 +11,7 @@
 #include "compiler/ir/interpreter.hpp"
 #include "tests/support/compile_example.hpp"
 #include "tests/examples/hyperfun_formulas.hpp"
+#include "tests/examples/hyperfun_sardef_formulas.hpp"
 
 namespace csg::test {
 namespace {
@@ -113,6 +114,18 @@ const Case kCases[] = {
      [](double x, double y, double z, double) { return hf::dblend_uni(opA(x, y, z), opB(x, y, z), 0.3); }},
     {"operators", "fillet_intersection",
      [](double x, double y, double z, double) { return hf::dblend_int(opA(x, y, z), opB(x, y, z), 0.3); }},
+
+    {"operators", "sardef_union",
+     [](double x, double y, double z, double) { return hf::sardef_union(opA(x, y, z), opB(x, y, z), 0.3, 0.3); }},
+    {"operators", "sardef_intersection",
+     [](double x, double y, double z, double) { return hf::sardef_intersection(opA(x, y, z), opB(x, y, z), 0.3, 0.2); }},
+    {"operators", "sardef_difference",
+     [](double x, double y, double z, double) { return hf::sardef_intersection(opA(x, y, z), -opB(x, y, z), 0.25, 0.35); }},
+    // The planes x, y are HyperFun's -x, -y.
+    {"operators", "sardef_union_planes",
+     [](double x, double y, double, double) { return hf::sardef_union(-x, -y, 0.5, 0.3); }},
+    {"operators", "sardef_intersection_planes",
+     [](double x, double y, double, double) { return hf::sardef_intersection(-x, -y, 0.4, 0.2); }},
 
     {"space_maps", "twist_x",
      [](double x, double y, double z, double) { return smBox(hf::twist({x, y, z}, 0, -0.5, 0.8, -0.3, 1.2)); }},
