@@ -2,6 +2,7 @@
 // HyperFun's library functions (f >= 0 inside), in double, written from the
 // definitions HyperFun's sources give, for hyperfun_test.cpp. Array arguments
 // of HyperFun become fixed-size ones here.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -279,6 +280,67 @@ inline V3 space_map(V3 x, V3 from, V3 to, V3 b, bool cubic) {
 inline double fmap_blob(V3 x, double F, V3 c, double F0, double sigma) {
   if (sigma <= 1e-6) return F;
   return F - F0 / (1 + dist2(x, c) / (sigma * sigma));
+}
+
+// hfConvLineR over the segments (b[i], e[i]): S = 1/R for R < 1 (else 1),
+// the running sum clamped at 1 as its loop does, minus T of the last segment:
+// l/(2 pT^2 qT2) + atan(S l/pT)/(2 S pT^3), pT^2 = 1 + S^2 R^2, qT2 = pT^2 + S^2 l^2.
+inline double conv_line_r(V3 x, std::initializer_list<std::array<V3, 2>> segs, double R) {
+  double S = R < 1 ? 1 / R : 1, f = 0, T = 0;
+  for (const auto& be : segs) {
+    double l = std::sqrt(dist2(be[1], be[0]));
+    double pT = std::sqrt(1 + S * S * R * R), qT2 = 1 + S * S * (R * R + l * l);
+    T = l / (2 * pT * pT * qT2) + std::atan(S * l / pT) / (2 * S * pT * pT * pT);
+    if (f < 1) f = std::min(f + conv_line_term(x, be[0], be[1], S), 1.0);
+  }
+  return f - T;
+}
+
+// hfSawtooth(t, n, a, f): 2/(a pi) (0.5 - sum_{i=1}^{n-1} sin(2 pi i f t)/i),
+// n cast to int; 0 for n <= 1.
+inline double sawtooth(double t, double n, double a, double f) {
+  int k = static_cast<int>(n);
+  if (k <= 1) return 0;
+  const double pi = 3.14159265358979323846;
+  double res = 0.5;
+  for (int i = 1; i < k; ++i) res -= std::sin(2 * pi * i * f * t) / i;
+  return res * 2 / (a * pi);
+}
+
+// hfConvArc's closed form for the arc 0..th of radius r in the xy plane at
+// the local point (x, y, z), as its source writes it (dividing by x and p2).
+inline double conv_arc_piece(double x, double y, double z, double r, double th, double S) {
+  double a = 2 * r * S * S, d2 = x * x + y * y + z * z, b = 1 + r * r * S * S + S * S * d2;
+  double p2 = -sq(sq(r * S)) + 2 * r * r * S * S * (S * S * (d2 - 2 * z * z) - 1) - sq(1 + S * S * d2);
+  double p1 = std::sqrt(std::fabs(p2)), p3 = p1 * p2;
+  double f1 = (b * y) / (x * p2 * (a * x - b)) +
+              (a * (x * x + y * y) * std::sin(th) - b * y) / (x * p2 * (a * (x * std::cos(th) + y * std::sin(th)) - b));
+  double f2 = p2 < 0 ? 2 * b * (std::atan(-a * y / p1) + std::atan((a * y - (a * x + b) * std::tan(th / 2)) / p1)) / p3
+                     : 2 * b * (std::atanh(a * y / p1) + std::atanh(((a * x + b) * std::tan(th / 2) - a * y) / p1)) / p3;
+  return f1 + f2;
+}
+
+// One arc of hfConvArc(x, center, radius, theta, axis, angle, S, T): the
+// point turned by -angle about the axis (its source's matrix), theta capped
+// at 360 degrees, the part beyond 180 at the point turned by -180 about z.
+// With the real pi and without the source's EPS offsets (csgc's choice,
+// docs/stdlib.md); degrees as in HyperFun.
+inline double conv_arc_term(V3 p, V3 c, double r, double theta, V3 axis, double angle, double S) {
+  const double rd = 3.14159265358979323846 / 180;
+  double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  double i = axis[0] / len, j = axis[1] / len, k = axis[2] / len;
+  double co = std::cos(-angle * rd), s = std::sin(-angle * rd), oc = 1 - co;
+  double dx = p[0] - c[0], dy = p[1] - c[1], dz = p[2] - c[2];
+  double x = (co + i * i * oc) * dx + (-k * s + i * j * oc) * dy + (j * s + k * i * oc) * dz;
+  double y = (k * s + i * j * oc) * dx + (co + j * j * oc) * dy + (-i * s + j * k * oc) * dz;
+  double z = (-j * s + k * i * oc) * dx + (i * s + j * k * oc) * dy + (co + k * k * oc) * dz;
+  theta = std::min(theta, 360.0);
+  double f = 0;
+  if (theta > 180) {
+    f += conv_arc_piece(-x, -y, z, r, (theta - 180) * rd, S);
+    theta = 180;
+  }
+  return f + conv_arc_piece(x, y, z, r, theta * rd, S);
 }
 
 }  // namespace csg::test::hf

@@ -149,6 +149,11 @@ const Case kCases[] = {
      [](double x, double y, double z, double) {
        return smBall(hf::space_map({x, y, z}, {0.8, 0, 0}, {1.2, 0.2, 0.1}, {0.5, 0.6, 0.7}, true));
      }},
+    {"space_maps", "space_map_exp2",
+     [](double x, double y, double z, double) {
+       V3 q = hf::space_map({x, y, z}, {0.8, 0, 0}, {1.2, 0.2, 0.1}, {0.3, 0.4, 0.5}, false);
+       return smBall(hf::space_map(q, {-0.7, 0, 0}, {-1, -0.3, 0.2}, {0.4, 0.4, 0.4}, false));
+     }},
     // csgc's f0 = 0.5 at the centre is HyperFun's F0 = -0.5.
     {"space_maps", "fmap_blob",
      [](double x, double y, double z, double) { return hf::fmap_blob({x, y, z}, smBall({x, y, z}), {1.1, 0.3, 0}, -0.5, 0.4); }},
@@ -176,6 +181,20 @@ const Case kCases[] = {
      [](double x, double y, double z, double) {
        return hf::conv_triangle_term({x, y, z}, {0.9, -0.3, -0.2}, {0.1, 0.6, 0.1}, {-0.9, -0.4, 0}, 2.5) - 0.4;
      }},
+    {"convolution", "conv_line_r",
+     [](double x, double y, double z, double) { return hf::conv_line_r({x, y, z}, {{V3{-0.8, -0.2, 0.1}, V3{0.7, 0.4, -0.3}}}, 0.3); }},
+    {"convolution", "conv_lines_r",
+     [](double x, double y, double z, double) {
+       return hf::conv_line_r({x, y, z}, {{V3{-0.8, 0, 0}, V3{0.8, 0, 0}}, {V3{0.8, 0, 0}, V3{0, 0.9, 0.2}}}, 0.25);
+     }},
+    {"convolution", "conv_arc",
+     [](double x, double y, double z, double) {
+       return hf::conv_arc_term({x, y, z}, {0.1, -0.1, 0}, 0.8, 120, {1, 0.5, 0.2}, 30, 3) - 0.3;
+     }},
+    {"convolution", "conv_arc_wide",
+     [](double x, double y, double z, double) {
+       return hf::conv_arc_term({x, y, z}, {0, 0.1, 0.1}, 0.7, 250, {0.2, 1, 0}, 50, 2.5) - 0.4;
+     }},
     {"arrays", "blobby50", [](double x, double y, double z, double) { return helix_blobby({x, y, z}); }},
     {"arrays", "curve200", [](double x, double y, double z, double) { return knot_curve({x, y, z}); }},
     {"arrays", "blobby_ab",
@@ -193,6 +212,10 @@ const Case kCases[] = {
     {"noise", "noise_params",
      [](double x, double y, double z, double) {
        return hf::sphere({x, y, z}, {0, 0, 0}, 1.2) + 0.05 * hf::noise_g({x, y, z}, 1.5, 3, 0.8);
+     }},
+    {"noise", "sawtooth",
+     [](double x, double y, double z, double) {
+       return hf::sphere({x, y, z}, {0, 0, 0}, 1.2) + 0.1 * hf::sawtooth(x + 0.5 * y, 6, 1, 1.5);
      }},
 };
 
