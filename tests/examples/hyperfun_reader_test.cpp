@@ -37,6 +37,10 @@ const Twin kTwins[] = {
     {"soft", "blobby"},               {"soft", "metaball"},            {"soft", "soft"},
     {"convolution", "conv_point"},    {"convolution", "conv_line"},    {"convolution", "conv_triangle"},
     {"arrays", "blobby50"},           {"arrays", "curve200"},          {"arrays", "mesh"},
+    {"operators", "sardef_union"},    {"operators", "sardef_intersection"}, {"operators", "sardef_difference"},
+    {"convolution", "conv_arc"},      {"convolution", "conv_arc_wide"},
+    {"convolution", "conv_line_r"},   {"convolution", "conv_lines_r"}, {"noise", "sawtooth"},
+    {"space_maps", "space_map_exp"},  {"space_maps", "space_map_cubic"}, {"space_maps", "space_map_exp2"},
 };
 void PrintTo(const Twin& t, std::ostream* os) { *os << t.file << "/" << t.scene; }
 
@@ -99,6 +103,13 @@ TEST(HyperFunReader, BuiltinsHaveHfpsSemantics) {
   EXPECT_NEAR(hf_value(model("", "1 + 2 | 3"), 0, 0, 0), 6 + std::sqrt(18.0), 1e-12);
   EXPECT_NEAR(hf_value(model("", "~x[1] @ 2"), 1, 0, 0), 1 - std::sqrt(5.0), 1e-12);
   EXPECT_NEAR(hf_value(model("", "logd(100) + atan(1)"), 0, 0, 0), 2 + std::atan(1.0), 1e-12);
+}
+
+TEST(HyperFunReader, SawtoothIsItsFourierSum) {
+  // 2/(a pi) (1/2 - sin(2 pi f t) - sin(4 pi f t)/2) at t = 0.25, f = 1, a = 2: -1/(2 pi).
+  EXPECT_NEAR(hf_value(model("", "hfSawtooth(0.25, 3.9, 2, 1)"), 0, 0, 0), -0.5 / 3.141592653589793, 1e-12);
+  // n <= 1 (after the int cast) gives 0, whatever the point.
+  EXPECT_EQ(hf_value(model("", "hfSawtooth(x[1], 1.7, 1, 1)"), 0.3, 0, 0), 0);
 }
 
 TEST(HyperFunReader, LoopsIfsAndCalls) {

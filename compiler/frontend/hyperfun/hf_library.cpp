@@ -48,13 +48,6 @@ const char* unsupported_reason(const std::string& name) {
       {"hfbsplinevolume", "hfBSplineVolume reads control-point data"},
       {"hfbezierpatch", "hfBezierPatch reads control-point data"},
       {"hfcubicbspline", "hfCubicBSpline reads control-point data"},
-      {"hfconvarc", "hfConvArc has no csgc stdlib twin yet (docs/stdlib.md)"},
-      {"hfconvliner", "hfConvLineR has no csgc stdlib twin"},
-      {"hfsardefunion", "the SARDF set operations have no csgc stdlib twin yet"},
-      {"hfsardefintersection", "the SARDF set operations have no csgc stdlib twin yet"},
-      {"hfsardefsubtraction", "the SARDF set operations have no csgc stdlib twin yet"},
-      {"hfspacemapexp", "hfSpaceMapExp's array layout is not mapped yet (csgc: space_map_exp)"},
-      {"hfspacemapcubic", "hfSpaceMapCubic's array layout is not mapped yet (csgc: space_map_cubic)"},
   };
   auto it = kWhy.find(name);
   return it == kWhy.end() ? nullptr : it->second;
@@ -145,6 +138,9 @@ bool Translator::library_call(const HfExpr& e, Val* out) {
   Span s = e.span;
   if (const char* why = unsupported_reason(e.name))
     error(DiagKind::HyperFunUnsupported, e.name_span, std::string(why) + ": not supported by csgc's HyperFun reader");
+  if (e.name.rfind("hfsardef", 0) == 0)
+    error(DiagKind::HyperFunUnsupported, e.name_span,
+          "hfp registers the SARDF operations as hfDUni, hfDInt and hfDSub: call those (docs/hyperfun.md)");
   if (e.name.rfind("hfa_", 0) == 0)
     error(DiagKind::HyperFunUnsupported, e.name_span,
           "HyperFun attribute functions (hfA_...) are not supported by csgc's HyperFun reader");
@@ -376,6 +372,89 @@ bool Translator::library_call(const HfExpr& e, Val* out) {
     *out = space_map("stretch", [&] {
       return args3(vec3(c[0], c[1], c[2], s), vec3(k[0], k[1], k[2], s), nullptr);
     });
+    return true;
+  }
+  if (n == "hfconvarc") {
+    // hfConvArc(x, center, radius, theta, axis, angle, S, T): one arc per
+    // element of S; theta and angle in degrees (conv_arc_term takes radians).
+    arity(8);
+    std::vector<Val> S = elements(e, 6, 1);
+    std::size_t count = S.size();
+    std::vector<Val> c = elements(e, 1, 3 * count), r = elements(e, 2, count), th = elements(e, 3, count);
+    std::vector<Val> ax = elements(e, 4, 3 * count), an = elements(e, 5, count);
+    Val T = number(*e.args[7]);
+    auto radians = [&](const Val& deg) {
+      return binary(BinaryOp::Mul, ref(deg, s), literal(3.141592653589793 / 180, s), s);
+    };
+    *out = density(count, [&](std::size_t k) {
+      std::vector<ExprPtr> a = args3(vec_at(c, 3 * k), ref(r[k], s), radians(th[k]));
+      a.push_back(vec_at(ax, 3 * k));
+      a.push_back(radians(an[k]));
+      a.push_back(ref(S[k], s));
+      return call("conv_arc_term", std::move(a), s);
+    }, T);
+    return true;
+  }
+  if (n == "hfconvliner") {
+    // hfConvLineR(x, begin, end, R): the clamped sum over the segments, minus
+    // the threshold of the last one (conv_lines_r).
+    arity(4);
+    std::vector<Val> en = elements(e, 2, 3);
+    std::size_t count = en.size() / 3;  // hfp counts the segments by the end array
+    std::vector<Val> b = elements(e, 1, 3 * count);
+    Val R = number(*e.args[3]);
+    ExprPtr S = call("conv_line_r_width", args3(ref(R, s), nullptr, nullptr), s);
+    Val width = bind(std::move(S), std::nullopt, s);
+    Val dens = density(count, [&](std::size_t k) {
+      return call("conv_line_term", args3(vec_at(b, 3 * k), vec_at(en, 3 * k), ref(width, s)), s);
+    }, constant(0));
+    std::vector<ExprPtr> len;
+    len.push_back(binary(BinaryOp::Sub, vec_at(en, 3 * (count - 1)), vec_at(b, 3 * (count - 1)), s));
+    std::vector<ExprPtr> level = args3(call("length", std::move(len), s), ref(R, s), nullptr);
+    *out = bind(binary(BinaryOp::Sub, call("min", args3(ref(dens, s), literal(1, s), nullptr), s),
+                       call("conv_line_r_level", std::move(level), s), s),
+                std::nullopt, s);
+    return true;
+  }
+  if (n == "hfspacemapexp" || n == "hfspacemapcubic") {
+    // hfSpaceMapExp/Cubic(xt, source, target, b): one source/target pair per
+    // three elements of source, applied to xt in turn.
+    arity(4);
+    std::vector<Val> from = elements(e, 1, 3);
+    if (from.size() % 3 != 0)
+      error(DiagKind::InvalidRange, e.args[1]->span,
+            "'" + n + "': the source array holds points, 3 elements each, not " + std::to_string(from.size()));
+    std::vector<Val> to = elements(e, 2, from.size()), reach = elements(e, 3, from.size());
+    const char* fn = n == "hfspacemapexp" ? "space_map_exp" : "space_map_cubic";
+    for (std::size_t k = 0; k < from.size(); k += 3) {
+      step(s);
+      *out = space_map(fn, [&] { return args3(vec_at(from, k), vec_at(to, k), vec_at(reach, k)); });
+    }
+    return true;
+  }
+  if (n == "hfduni" || n == "hfdint" || n == "hfdsub") {
+    // hfDUni/hfDInt/hfDSub(f1, f2, r, alpha): minus the stdlib operation on
+    // the csgc fields -f1, -f2 (sardef_max is HyperFun's uni_sardef_1).
+    arity(4);
+    std::vector<Val> r = nums(0);
+    bool uni = n == "hfduni";
+    std::vector<ExprPtr> args = args3(uni ? ref(r[0], s) : negate(ref(r[0], s), s),
+                                      n == "hfdint" ? negate(ref(r[1], s), s) : ref(r[1], s), ref(r[2], s));
+    args.push_back(ref(r[3], s));
+    ExprPtr v = call("sardef_max", std::move(args), s);
+    *out = bind(uni ? std::move(v) : negate(std::move(v), s), std::nullopt, s);
+    return true;
+  }
+  if (n == "hfsawtooth") {
+    // hfSawtooth(t, n, a, f): the same value (a wave, not a field); n bounds
+    // the unrolled sum, so it must be known when the program is read.
+    arity(4);
+    std::vector<Val> r = nums(0);
+    if (!r[1].known)
+      error(DiagKind::NotConstant, e.args[1]->span, "hfSawtooth: the number of terms must be known when the program is read");
+    std::vector<ExprPtr> args = args3(ref(r[0], s), literal(std::trunc(*r[1].known), s), ref(r[2], s));
+    args.push_back(ref(r[3], s));
+    *out = bind(call("sawtooth", std::move(args), s), std::nullopt, s);
     return true;
   }
   if (n.rfind("hf", 0) == 0 && n.size() > 2)
