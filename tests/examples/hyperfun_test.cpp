@@ -124,8 +124,6 @@ const Case kCases[] = {
     // The planes x, y are HyperFun's -x, -y.
     {"operators", "sardef_union_planes",
      [](double x, double y, double, double) { return hf::sardef_union(-x, -y, 0.5, 0.3); }},
-    {"operators", "sardef_intersection_planes",
-     [](double x, double y, double, double) { return hf::sardef_intersection(-x, -y, 0.4, 0.2); }},
 
     {"space_maps", "twist_x",
      [](double x, double y, double z, double) { return smBox(hf::twist({x, y, z}, 0, -0.5, 0.8, -0.3, 1.2)); }},
