@@ -18,6 +18,8 @@ constexpr Renamed kRenamed[] = {
     {"hfConvTriangle", "conv_triangle"}, {"hfDBlendUni", "fillet_union"}, {"hfDBlendInt", "fillet_intersection"},
     {"hfStretch3D", "stretch"},     {"hfSpaceMapExp", "space_map_exp"}, {"hfSpaceMapCubic", "space_map_cubic"},
     {"hfBlendUni", "blend_union"},  {"hfBlendInt", "blend_intersection"}, {"hfFMapBlob", "fmap_blob"},
+    {"hfDUni", "sardef_union"},     {"hfDInt", "sardef_intersection"}, {"hfDSub", "sardef_difference"},
+    {"hfConvLineR", "conv_lines_r"},
 };
 
 // hfConvLine -> conv_line, hfTorusX -> torus_x.

@@ -162,6 +162,9 @@ TEST(HyperFunHints, UnknownNamesSayWhatToWrite) {
       {"scene main = hfEllCylZ(x, vec3(0), 1, 2);", "'ellcylinder_z'"},
       {"scene main = hfConvCurve(x, vec3(0), 1);", "'conv_curve'"},
       {"scene main = hfTwistY(x);", "'twist_y' here, with 'import transforms;'"},
+      {"scene main = hfDUni(x, y, 0.2, 0.3);", "'sardef_union' here, with 'import operators;'"},
+      {"scene main = hfConvArc(x, vec3(0), 1);", "'conv_arc'"},
+      {"scene main = hfSawtooth(x, 4, 1, 1);", "'sawtooth'"},
       {"import primitives;\nscene main = sphre(1);", "did you mean 'sphere'?"},
   };
   for (const Case& c : cases) {
