@@ -5,6 +5,7 @@ add_library(csg_lower STATIC
   closures.cpp
   conditions.cpp
   emitter.cpp
+  env.cpp
   eval_expr.cpp
   lower.cpp
   placement.cpp)

@@ -88,7 +88,7 @@ void Lowerer::unroll(const fe::ComprehensionExpr& e, std::size_t clause, const C
     auto items = eval_array(*c.array, ctx);
     for (const Value& item : *items) {
       count_one();
-      inner.scope.locals = bind(ctx.scope.locals, c.name, item);
+      inner.scope.locals = ctx.scope.locals.bind(c.name, item);
       unroll(e, clause + 1, inner, out);
     }
     return;
@@ -102,7 +102,7 @@ void Lowerer::unroll(const fe::ComprehensionExpr& e, std::size_t clause, const C
                            static_cast<std::uint64_t>(hi - lo), kMaxUnrolled));
   for (std::int64_t i = lo; i < hi; ++i) {
     count_one();
-    inner.scope.locals = bind(ctx.scope.locals, c.name, Value::number(em().num(static_cast<double>(i))));
+    inner.scope.locals = ctx.scope.locals.bind(c.name, Value::number(em().num(static_cast<double>(i))));
     unroll(e, clause + 1, inner, out);
   }
 }

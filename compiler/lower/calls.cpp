@@ -14,7 +14,7 @@ using sema::Builtin;
 Value Lowerer::eval_call(const fe::CallExpr& e, const Ctx& ctx) {
   if (e.callee->kind == fe::ExprKind::Name) {
     const auto& name = static_cast<const fe::NameExpr&>(*e.callee).name;
-    if (!find_local(ctx.scope.locals, name) && !sema::find_point_name(name)) {
+    if (!ctx.scope.locals.find(name) && !sema::find_point_name(name)) {
       if (const sema::BuiltinInfo* b = sema::find_builtin(name)) return call_builtin(e, b->id, ctx);
       sema::ProgramScopes::Lookup found = top_.find(ctx.scope.module, name);
       CSG_CHECK(found.found.has_value(), "lowering: unresolved callee '" + name + "'");
@@ -29,7 +29,7 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
   std::vector<sema::FormalParam> formals;
   for (const fe::FnParam& p : fn.params) formals.push_back({p.name, p.default_value != nullptr, std::nullopt});
   sema::BoundArgs bound = sema::bind_arguments(formals, e.args, fn.name, e.span);
-  Ctx callee{Scope{nullptr, fn_ref.module}, ctx.point};
+  Ctx callee{Scope{Env(), fn_ref.module}, ctx.point};
   for (std::size_t p = 0; p < fn.params.size(); ++p) {
     const fe::FnParam& param = fn.params[p];
     Value v;
@@ -40,7 +40,7 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
       CSG_CHECK(param.default_value != nullptr, "lowering: missing argument '" + param.name + "'");
       v = eval_as(*param.default_value, callee, param.type);  // sees the earlier parameters
     }
-    callee.scope.locals = bind(callee.scope.locals, param.name, v);
+    callee.scope.locals = callee.scope.locals.bind(param.name, v);
   }
   return eval_as(*fn.body, callee, fn.return_type ? *fn.return_type : fn.body->type);
 }

@@ -46,20 +46,6 @@ Value Value::array(std::vector<Value> items) {
   return out;
 }
 
-EnvRef Lowerer::bind(EnvRef parent, const std::string& name, Value value) {
-  auto env = std::make_shared<Env>();
-  env->parent = std::move(parent);
-  env->name = name;
-  env->value = value;
-  return env;
-}
-
-const Value* Lowerer::find_local(const EnvRef& env, const std::string& name) {
-  for (const Env* e = env.get(); e; e = e->parent.get())
-    if (e->name == name) return &e->value;
-  return nullptr;
-}
-
 Value Lowerer::eval(const fe::Expr& e, const Ctx& ctx) {
   switch (e.kind) {
     case fe::ExprKind::Number: {
@@ -137,7 +123,7 @@ const CondNode* Lowerer::eval_cond(const fe::Expr& e, const Ctx& ctx) {
 }
 
 Value Lowerer::eval_name(const fe::NameExpr& e, const Ctx& ctx) {
-  if (const Value* local = find_local(ctx.scope.locals, e.name)) return *local;
+  if (const Value* local = ctx.scope.locals.find(e.name)) return *local;
   if (auto point = sema::find_point_name(e.name)) {
     switch (*point) {
       case sema::PointName::X: return Value::number(ctx.point.x);
@@ -166,7 +152,7 @@ Value Lowerer::eval_top_level(sema::TopLevelRef ref, const Ctx& ctx) {
   const bool names_material = let->value->kind == fe::ExprKind::Call && let->value->type == Type::Material;
   std::string saved_hint = material_name_hint_;
   material_name_hint_ = names_material ? let->name : std::string();
-  Ctx let_ctx{Scope{nullptr, ref.module}, ctx.point};
+  Ctx let_ctx{Scope{Env(), ref.module}, ctx.point};
   Value v = eval_as(*let->value, let_ctx, let->annotated ? *let->annotated : let->value->type);
   material_name_hint_ = saved_hint;
   state_->lets.emplace(key, v);
@@ -300,7 +286,7 @@ Value Lowerer::eval_block(const fe::BlockExpr& e, const Ctx& ctx) {
   for (const fe::LetDecl& let : e.lets) {
     // A block let is computed once, here: later uses see this value.
     Value v = eval_as(*let.value, inner, let.annotated ? *let.annotated : let.value->type);
-    inner.scope.locals = bind(inner.scope.locals, let.name, v);
+    inner.scope.locals = inner.scope.locals.bind(let.name, v);
   }
   return eval(*e.result, inner);
 }

@@ -70,7 +70,7 @@ ir::Function Lowerer::lower_function(const fe::SceneItem& scene, std::size_t mod
   FunctionState state{std::make_unique<Emitter>(fn), {}, {}};
   FunctionState* saved = state_;
   state_ = &state;
-  Ctx ctx{Scope{nullptr, module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
+  Ctx ctx{Scope{Env(), module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
   if (scene.value->type == fe::Type::Bool) {
     CondField f = cond_to_field(eval_cond(*scene.value, ctx), false);
     fn.field = f.h;
@@ -98,7 +98,7 @@ std::optional<std::array<double, 4>> Lowerer::constant_value(const fe::Expr& e, 
   FunctionState state{std::make_unique<Emitter>(scratch), {}, {}};
   FunctionState* saved = state_;
   state_ = &state;
-  Ctx ctx{Scope{nullptr, module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
+  Ctx ctx{Scope{Env(), module}, Point{em().coord(ir::Op::X), em().coord(ir::Op::Y), em().coord(ir::Op::Z)}};
   Value v = eval_numeric(e, ctx);
   std::array<double, 4> out{};
   bool ok = v.n == size;

@@ -58,8 +58,6 @@ class Lowerer {
   Value select_value(ValueId cond, const fe::Expr& a, const fe::Expr& b, fe::Type type, const Ctx& ctx);
   Value componentwise(ir::Op op, const Value& a, const Value& b);
   Value map_components(ir::Op op, const Value& a);
-  static EnvRef bind(EnvRef parent, const std::string& name, Value value);
-  static const Value* find_local(const EnvRef& env, const std::string& name);
 
   // ---- calls (calls.cpp) ----
   Value eval_call(const fe::CallExpr& e, const Ctx& ctx);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/frontend/ast.hpp"
@@ -23,12 +24,31 @@ struct Point {
 
 struct ShapeNode;
 struct CondNode;
-struct Env;
-using EnvRef = std::shared_ptr<const Env>;
+struct Value;
+struct EnvFrame;
+
+// Local bindings, persistent: binding returns a new Env and leaves this one as
+// it was, so a closure keeps what was visible where it was made. Bindings made
+// one after another (a block's lets, a call's parameters, the blocks nested in
+// them) share a frame indexed by name, so a lookup costs O(1) per frame, not
+// one string compare per binding (quadratic in the HyperFun reader's blocks
+// of thousands of lets). An Env sees its frame's first `visible_` bindings,
+// then the Env that frame was opened over; the innermost binding wins.
+class Env {
+ public:
+  Env() = default;  // no bindings
+  Env bind(const std::string& name, Value value) const;
+  const Value* find(const std::string& name) const;
+
+ private:
+  Env(std::shared_ptr<EnvFrame> frame, std::size_t visible) : frame_(std::move(frame)), visible_(visible) {}
+  std::shared_ptr<EnvFrame> frame_;  // null: no bindings
+  std::size_t visible_ = 0;
+};
 
 // Where names are looked up: local bindings, then a module's top level.
 struct Scope {
-  EnvRef locals;
+  Env locals;
   std::size_t module = 0;
 };
 
@@ -52,12 +72,6 @@ struct Value {
   static Value material(ValueId id, std::optional<Colour> colour);
   static Value of_shape(const ShapeNode* s);
   static Value array(std::vector<Value> items);
-};
-
-struct Env {
-  EnvRef parent;
-  std::string name;
-  Value value;
 };
 
 // A field value and the material id there (and its colour, while tracked).

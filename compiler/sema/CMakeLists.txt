@@ -7,6 +7,7 @@ add_library(csg_sema STATIC
   check_expr.cpp
   check_types.cpp
   hyperfun_names.cpp
+  local_scopes.cpp
   consteval.cpp
   scope.cpp
   sema.cpp

@@ -43,28 +43,18 @@ std::string quoted_op(fe::BinaryOp op) { return std::string("'") + fe::binary_op
 // ---- scopes ----
 
 void Checker::declare_local(Local local) {
-  auto& scope = locals_.back();
-  for (const Local& other : scope) {
-    if (other.name == local.name) {
-      diags_.error(fe::DiagKind::Redefinition, local.span, "redefinition of '" + local.name + "'")
-          .notes.push_back({other.span, "first defined here"});
-      return;
-    }
-  }
-  scope.push_back(std::move(local));
+  const fe::Span span = local.span;
+  const std::string name = local.name;
+  if (const Local* other = locals_.declare(std::move(local)))
+    diags_.error(fe::DiagKind::Redefinition, span, "redefinition of '" + name + "'")
+        .notes.push_back({other->span, "first defined here"});
 }
 
-const Checker::Local* Checker::find_local(const std::string& name) const {
-  for (auto scope = locals_.rbegin(); scope != locals_.rend(); ++scope)
-    for (const Local& l : *scope)
-      if (l.name == name) return &l;
-  return nullptr;
-}
+const Local* Checker::find_local(const std::string& name) const { return locals_.find(name); }
 
 std::vector<std::string> Checker::visible_names() const {
   std::vector<std::string> names = top_.visible_names(module_);
-  for (const auto& scope : locals_)
-    for (const Local& l : scope) names.push_back(l.name);
+  for (std::string& local : locals_.names()) names.push_back(std::move(local));
   for (const BuiltinInfo& b : all_builtins()) names.emplace_back(b.name);
   for (const char* point : {"x", "y", "z", "t", "p"}) names.emplace_back(point);
   return names;

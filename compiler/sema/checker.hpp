@@ -10,6 +10,7 @@
 #include "compiler/frontend/loader.hpp"
 #include "compiler/sema/bindings.hpp"
 #include "compiler/sema/consteval.hpp"
+#include "compiler/sema/local_scopes.hpp"
 #include "compiler/sema/scope.hpp"
 
 namespace csg::sema {
@@ -40,14 +41,8 @@ class Checker {
   ConstResult require_constant(const fe::Expr& e, const std::string& what);
 
   // ---- names and local scopes (check_expr.cpp) ----
-  struct Local {
-    std::string name;
-    fe::Span span;
-    fe::Type type;
-    NameBinding binding;
-  };
-  void push_scope() { locals_.emplace_back(); }
-  void pop_scope() { locals_.pop_back(); }
+  void push_scope() { locals_.push(); }
+  void pop_scope() { locals_.pop(); }
   void declare_local(Local local);
   const Local* find_local(const std::string& name) const;
   // Resolves and records a name; reports unknown/ambiguous names (nullptr then).
@@ -106,7 +101,7 @@ class Checker {
   ConstEvaluator consteval_;
   std::vector<std::vector<ItemInfo>> items_;
   std::size_t module_ = 0;
-  std::vector<std::vector<Local>> locals_;  // block and parameter scopes, innermost last
+  LocalScopes locals_;  // block, parameter and loop scopes
   // Items being checked, outermost first, with the use that led into each.
   std::vector<std::pair<TopLevelRef, fe::Span>> active_;
 };

@@ -71,7 +71,7 @@ void Checker::check_item(TopLevelRef ref) {
   info.state = ItemState::InProgress;
   // An item is checked in its own module with no locals, whatever led here.
   const std::size_t saved_module = module_;
-  std::vector<std::vector<Local>> saved_locals;
+  LocalScopes saved_locals;
   saved_locals.swap(locals_);
   module_ = ref.module;
   fe::Item& item = program_.modules[ref.module].items[ref.item];
