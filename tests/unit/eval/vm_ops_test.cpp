@@ -1,7 +1,8 @@
 // The tape VM against the interpreter on the op catalogue (every op of
 // Ops.def, one instruction each): points bit-equal in double and float,
 // boxes bit-equal in double and float, the 8-lane boxes bit-equal to the
-// per-box float ones, gradients bit-equal; and the slot allocation.
+// per-box float ones, gradients bit-equal; random DAGs of every op the same
+// way; and the slot allocation.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -11,6 +12,7 @@
 #include "compiler/ir/builder.hpp"
 #include "compiler/ir/interpreter.hpp"
 #include "tests/unit/eval/eval_test_util.hpp"
+#include "tests/unit/ir/ir_test_util.hpp"
 
 namespace csg::eval {
 namespace {
@@ -154,6 +156,18 @@ TEST(TapeVm, EveryOpAgreesWithTheInterpreter) {
       const ir::Module m = single_op(op, n);
       compare(m, m.scenes[0], std::string(ir::op_info(op).name) + " n=" + std::to_string(n));
     }
+}
+
+// Random DAGs over every op of Ops.def (tests/unit/ir/ir_test_util.hpp):
+// whole programs, where the ops feed each other and slots are reused.
+TEST(TapeVm, RandomModulesAgreeWithTheInterpreter) {
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    ir::Module m = ir::test::random_module(seed, {.size = 30});
+    ir::Function& fn = m.scenes[0];
+    for (int a = 0; a < 3; ++a) fn.bounds_lo[a] = -3, fn.bounds_hi[a] = 3;
+    fn.surface = fn.field;
+    compare(m, fn, "seed " + std::to_string(seed) + "\n" + ir::print_module(m));
+  }
 }
 
 TEST(TapeVm, SlotsAreReusedAfterTheLastUse) {

@@ -298,9 +298,7 @@ TYPED_TEST(Evaluators, BoxEnclosesSampledPoints) {
                             params).field;
         // The claim is about real arithmetic: no claim where some step left the
         // reals (NaN outside a domain; inf from x/0, log(0) or overflow).
-        bool real = true;
-        for (W e : pt.values()) real &= std::isfinite(e);
-        if (!real) continue;
+        if (!test::stayed_real(pt)) continue;
         ++checked;
         const bool ok = !out.is_empty() && static_cast<W>(out.lo) <= v && v <= static_cast<W>(out.hi);
         ASSERT_TRUE(ok) << "seed " << seed << ": value " << static_cast<double>(v) << " at (" << p[0] << ", " << p[1] << ", "

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "compiler/ir/parser.hpp"
 #include "compiler/ir/printer.hpp"
@@ -110,6 +111,28 @@ TEST(Text, RandomModulesRoundTrip) {
     ASSERT_TRUE(r.module) << "seed " << seed << ": " << format_parse_error(r.errors[0]) << "\n" << text;
     EXPECT_TRUE(same_module(m, *r.module)) << "seed " << seed;
     EXPECT_EQ(print_module(*r.module), text) << "seed " << seed;
+  }
+}
+
+// The property tests over random modules (interpreter, VM, passes) see every
+// op of Ops.def: a new op is drawn without editing the generator.
+TEST(Text, RandomModulesDrawEveryOp) {
+  const auto drawn = [](const test::DagOptions& opt) {
+    std::set<Op> seen;
+    for (std::uint32_t seed = 1; seed <= 300; ++seed)
+      for (const Instr& i : test::random_module(seed, opt).scenes[0].instrs) seen.insert(i.op);
+    return seen;
+  };
+  const std::set<Op> all = drawn({.size = 30}), smooth = drawn({.size = 16, .booleans = false, .smooth_only = true});
+  for (int k = 0; k < kOpCount; ++k) {
+    const Op op = static_cast<Op>(k);
+    EXPECT_TRUE(all.count(op)) << op_info(op).name << " is never drawn";
+    const bool leaf = op_info(op).arity == 0;
+    if (test::op_domain(op) == test::OpDomain::Smooth) {
+      EXPECT_TRUE(smooth.count(op)) << op_info(op).name << " is never drawn in smooth-only modules";
+    } else if (!leaf) {
+      EXPECT_FALSE(smooth.count(op)) << op_info(op).name << " is drawn in smooth-only modules";
+    }
   }
 }
 

@@ -200,14 +200,6 @@ bool holds(ia::Interval<double> r, long double v, long double rel_slack = 0) {
   return !r.is_empty() && static_cast<long double>(r.lo) - slack <= v && v <= static_cast<long double>(r.hi) + slack;
 }
 
-// Every step of the last evaluation finite: a value reached through 1/0 or
-// overflow (say -3 / (1 / -0) = 0) is no real value for a box to hold.
-bool finite_steps(const ir::PointEvaluator<long double>& f) {
-  for (long double v : f.values())
-    if (!std::isfinite(v)) return false;
-  return true;
-}
-
 // const_fold folds in double: a fold of an inexact op is a point that need
 // not hold the real value (floor(1 / 0.001) folds to 1000; the real value for
 // the double 0.001 is 999.99... and its floor 999). Until constants are
@@ -281,7 +273,7 @@ TEST(Pipeline, PreservesPointValuesAndEnclosuresOnRandomDags) {
           for (int c = 0; c < 4; ++c) p[c] = s < 2 ? (s == 0 ? lo[c] : hi[c]) : lo[c] + unit(rng) * (hi[c] - lo[c]);
           const long double vb = fl.eval(p[0], p[1], p[2], p[3], params).field;
           const long double va = gl.eval(p[0], p[1], p[2], p[3], params).field;
-          const bool real_b = finite_steps(fl), real_a = finite_steps(gl);
+          const bool real_b = ir::test::stayed_real(fl), real_a = ir::test::stayed_real(gl);
           if (!real_b && !real_a) continue;
           ++boxes_checked;
           const double vd = f.eval(static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2]),
