@@ -180,6 +180,20 @@ with tempfile.TemporaryDirectory() as tmp:
         f.write("import materials;\nscene main = paint(x^2 + y^2 + z^2 - 4, gold) | paint(x - 0.5, steel);\n")
     check("materials follow the union", ["eval", painted, "--points", "-", "--material"], 0,
           out="-4 gold\n2.5 steel\n", stdin="0 0 0\n3 0 0\n")
+    # --colour: the material a hit there is shaded with and its colour and specular (the point colour's).
+    coloured = os.path.join(tmp, "coloured.csg")
+    with open(coloured, "w") as f:
+        f.write("import materials;\nlet tint = material(color: vec3(0.5 + 0.25 * x, 0.25, y), specular: 0.125);\n"
+                "scene main = paint(x^2 + y^2 + z^2 - 4, tint) | paint(x - 2.5, steel);\n")
+    check("colour at the point", ["eval", coloured, "--points", "-", "--colour"], 0,
+          out="-4 tint 0.5 0.25 0 0.125\n-2.75 tint 0.75 0.25 0.5 0.125\n0.5 steel 0.55000000000000004 "
+              "0.56999999999999995 0.62 0.59999999999999998\n", stdin="0 0 0\n1 0.5 0\n3 0 0\n")
+    check("colour of a table material", ["eval", tour, "--point", "0", "0", "0", "--param", "radius=1.5", "--colour"],
+          0, out="-2.25 gold 1 0.80000000000000004 0.20000000000000001 0.59999999999999998\n")
+    check("colour over boxes", ["eval", coloured, "--box", "0", "1", "0", "1", "0", "1", "--colour"], 2,
+          err_has="--colour works with --point")
+    check("colour and gradient", ["eval", coloured, "--point", "0", "0", "0", "--colour", "--gradient"], 2,
+          err_has="--colour works with --point")
 
     # render and bench (tiny images: these check the command line, not the renderers).
     png = os.path.join(tmp, "s.png")

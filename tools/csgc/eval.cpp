@@ -31,6 +31,7 @@ struct EvalArgs {
   std::string points_file, boxes_file;
   bool gradient = false;
   bool material = false;
+  bool colour = false;
   double t = 0;
   std::vector<std::string> params;
   std::string precision = "double";
@@ -50,6 +51,10 @@ void print_point_result(const Evaluator& ev, const EvalArgs& a, double x, double
   if (a.gradient) {
     Gradient g = ev.gradient(x, y, z);
     std::printf("%s %s %s\n", num(g.dx).c_str(), num(g.dy).c_str(), num(g.dz).c_str());
+  } else if (a.colour) {
+    const Shading s = ev.shading(x, y, z);
+    std::printf("%s %s %s %s %s %s\n", num(ev.value(x, y, z)).c_str(), s.material.c_str(), num(s.r).c_str(),
+                num(s.g).c_str(), num(s.b).c_str(), num(s.specular).c_str());
   } else if (a.material) {
     std::printf("%s %s\n", num(ev.value(x, y, z)).c_str(), ev.material_name(x, y, z).c_str());
   } else {
@@ -141,6 +146,10 @@ int run_eval(const EvalArgs& a) {
     std::cerr << "csgc: error: --gradient works with --point and --points, not boxes\n";
     return kUsageError;
   }
+  if (a.colour && (a.gradient || !a.box.empty() || !a.boxes_file.empty())) {
+    std::cerr << "csgc: error: --colour works with --point and --points, not with --gradient or boxes\n";
+    return kUsageError;
+  }
   if (std::string why; !a.box.empty() && !valid_box(a.box, why)) {
     std::cerr << "csgc: error: --box: " << why << "\n";
     return kUsageError;
@@ -195,6 +204,9 @@ Runner add_eval_command(CLI::App& app) {
   cmd->add_option("--boxes", a->boxes_file, "Enclose each 'X0 X1 Y0 Y1 Z0 Z1' line of this file ('-' = stdin)");
   cmd->add_flag("--gradient", a->gradient, "Print the gradient 'DX DY DZ' instead of the value");
   cmd->add_flag("--material", a->material, "Also print the material name at the point");
+  cmd->add_flag("--colour,--color", a->colour,
+                "Print 'VALUE MATERIAL_NAME R G B SPECULAR': the material a hit at the point is shaded with, "
+                "and its colour and specular there (the scene's point colour, where it has one)");
   cmd->add_option("--t", a->t, "Time (the 4th coordinate)")->check(finite_number_check())->capture_default_str();
   cmd->add_option("--param", a->params, "Set a parameter: NAME=VALUE (repeatable)")->check(param_assignment_check());
   cmd->add_option("--precision", a->precision, "Arithmetic: double or float")

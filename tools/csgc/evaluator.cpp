@@ -1,5 +1,7 @@
 #include "tools/csgc/evaluator.hpp"
 
+#include "runtime/render/core/surface_shading.hpp"
+
 namespace csg::cli {
 
 Evaluator::Evaluator(std::unique_ptr<render::Field> field, render::SceneDesc scene, Precision precision)
@@ -48,6 +50,19 @@ std::string Evaluator::material_name(double x, double y, double z) const {
   const double id = field_->material(x, y, z);
   if (!(id >= 0) || id >= static_cast<double>(scene_.materials.size())) return "default";
   return scene_.materials[static_cast<std::size_t>(id)].name;
+}
+
+Shading Evaluator::shading(double x, double y, double z) const {
+  render::SurfaceHit hit;
+  hit.p = render::Vec3{x, y, z};
+  hit.material = render::material_index(scene_, field_->material(x, y, z));
+  if (scene_.point_colour) {
+    render::PointColour c{};
+    field_->colours(render::PointBatch<double>{{&x, 1}, {&y, 1}, {&z, 1}}, {&c, 1});
+    hit.colour = c;
+  }
+  const render::Material m = render::hit_material(scene_, hit);
+  return {m.name, m.color[0], m.color[1], m.color[2], m.specular};
 }
 
 }  // namespace csg::cli

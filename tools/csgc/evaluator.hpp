@@ -19,6 +19,12 @@ struct BoxResult {
   bool empty;
   double lo, hi;
 };
+// The material a renderer shades a hit at the point with, and its colour and
+// specular there (the scene's point colour, where it has one).
+struct Shading {
+  std::string material;
+  double r, g, b, specular;
+};
 
 class Evaluator {
  public:
@@ -33,6 +39,8 @@ class Evaluator {
   BoxResult box(double x0, double x1, double y0, double y1, double z0, double z1) const;
   // The material in double precision (the Field has no float materials).
   std::string material_name(double x, double y, double z) const;
+  // In double precision, like the material.
+  Shading shading(double x, double y, double z) const;
 
  private:
   std::unique_ptr<render::Field> field_;  // queries use its scratch

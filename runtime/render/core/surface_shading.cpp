@@ -8,11 +8,11 @@
 
 namespace csg::render {
 
-namespace {
+std::uint32_t material_index(const SceneDesc& scene, double v) {
+  const double count = static_cast<double>(scene.materials.size());
+  return (!(v >= 0) || !(v < count)) ? 0 : static_cast<std::uint32_t>(std::lround(std::min(v, count - 1)));
+}
 
-constexpr int kMaxLayers = 8;
-
-// The hit's material, with its colour and specular from the point colour.
 Material hit_material(const SceneDesc& scene, const SurfaceHit& hit) {
   Material m = scene.materials[hit.material];
   if (hit.colour) {
@@ -21,6 +21,10 @@ Material hit_material(const SceneDesc& scene, const SurfaceHit& hit) {
   }
   return m;
 }
+
+namespace {
+
+constexpr int kMaxLayers = 8;
 constexpr double kDefaultReflect = 0.3;
 
 // Local Blinn-Phong, then the reflection mix; reflected rays see the first
@@ -102,11 +106,7 @@ void surface_hits(Field& field, const SceneDesc& scene, const ShadingSetup& setu
   }
   field.materials(PointBatch<double>{std::span(xs).first(n), std::span(ys).first(n), std::span(zs).first(n)},
                   std::span(s).first(n));
-  const double count = static_cast<double>(scene.materials.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = s[i];
-    out[i].material = (!(v >= 0) || !(v < count)) ? 0 : static_cast<std::uint32_t>(std::lround(std::min(v, count - 1)));
-  }
+  for (std::size_t i = 0; i < n; ++i) out[i].material = material_index(scene, s[i]);
   if (!scene.point_colour) return;
   thread_local std::vector<PointColour> colours;
   colours.resize(n);

@@ -24,6 +24,13 @@ struct SurfaceHit {
   std::optional<PointColour> colour;
 };
 
+// The material index a renderer uses for the scene's material result `v`:
+// v rounded, 0 where v is NaN or not below the material count.
+std::uint32_t material_index(const SceneDesc& scene, double v);
+// The material a hit is shaded with: its scene material, with the colour and
+// specular of the hit's point colour where it has one.
+Material hit_material(const SceneDesc& scene, const SurfaceHit& hit);
+
 // The per-job values shading uses, shared read-only by every thread.
 struct ShadingSetup {
   CameraFrame frame;
