@@ -138,6 +138,7 @@ std::optional<SceneJob> make_job(Compilation& c, const RenderRequest& a, std::os
   job.effects.shadows = a.shadows;
   job.effects.reflections = a.reflections;
   job.effects.transparency = a.transparency;
+  job.open_bounds = a.open_bounds;
   return job;
 }
 

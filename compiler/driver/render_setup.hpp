@@ -31,6 +31,7 @@ struct RenderRequest {
   bool shadows = false;
   int reflections = 0;
   double transparency = 0;
+  bool open_bounds = false;       // the bounds only clip rays (RenderJob::open_bounds)
   std::string renderer = "glsl";  // a name in the registry
   std::string gl = "auto";        // the GL context of glsl: auto, osmesa or egl
   std::string sandbox;            // non-empty: every file read must resolve inside it

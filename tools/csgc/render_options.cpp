@@ -39,6 +39,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--reflections", a.reflections, "Reflection rays per pixel chain")->check(CLI::Range(0, 16));
   cmd.add_option("--transparency", a.transparency, "Alpha of surfaces whose material sets none (0 = opaque)")
       ->check(finite_number_check() & CLI::Range(0.0, 1.0));
+  cmd.add_flag("--open-bounds", a.open_bounds,
+               "The bounds only clip rays, which see inside solids they cut (default: a cut solid shows its cut "
+               "face, docs/rendering.md)");
   cmd.add_flag("--gradient-shading", a.gradient_shading, "Color by the surface normal (the paper's gradient shading)");
   cmd.add_option("--backend", a.renderer, backend_help())
       ->check(CLI::IsMember(driver::renderer_names()))->capture_default_str();

@@ -74,6 +74,7 @@ driver::SceneJob LiveScene::job(const ViewState& v, int width, int height) const
   j.shadow_eps = v.shadow_eps;
   j.max_steps = v.max_steps;
   j.effects = v.effects;
+  j.open_bounds = request_.open_bounds;
   return j;
 }
 

@@ -38,6 +38,7 @@ std::vector<UniformInfo> uniforms_for(const ir::Module& module, bool time, const
       {"u_ortho_half_width", UniformType::Float, "orthographic: half the view's width (0: perspective)"},
       {"u_eps", UniformType::Float, "bisection epsilon (absolute, along the unit ray)"},
       {"u_max_steps", UniformType::Int, "interval evaluations per ray before the cap answer"},
+      {"u_open_bounds", UniformType::Int, "1: the bounds only clip rays; 0: they cut solids (a cut face)"},
   };
   if (o.shadows) u.push_back({"u_shadow_eps", UniformType::Float, "shadow-ray epsilon"});
   // t and params are vec2 enclosures of their real values (flushed_enclosure).

@@ -10,6 +10,7 @@ std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double
   const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double d[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
   double t0 = t_min, t1 = HUGE_VAL;
+  int entry_axis = -1;
   for (int k = 0; k < 3; ++k) {
     if (d[k] == 0) {
       if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
@@ -17,11 +18,20 @@ std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double
     }
     double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
     if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
+    if (a > t0) {
+      t0 = a;
+      entry_axis = k;
+    }
     t1 = std::min(t1, b);
   }
   if (!(t0 <= t1)) return std::nullopt;
-  return Span{t0, t1};
+  Span s{t0, t1};
+  if (entry_axis >= 0) {
+    // Entering by the lo face when moving up the axis: its outward normal points down.
+    const double n = d[entry_axis] > 0 ? -1.0 : 1.0;
+    s.face = Vec3{entry_axis == 0 ? n : 0.0, entry_axis == 1 ? n : 0.0, entry_axis == 2 ? n : 0.0};
+  }
+  return s;
 }
 
 SegmentBox segment_box(const Ray& ray, double a, double b) {

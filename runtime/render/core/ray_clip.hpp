@@ -11,9 +11,12 @@
 namespace csg::render {
 
 // The ray's parameter range inside the box [lo, hi] (slab test), with
-// t >= t_min; nullopt when it misses the box.
+// t >= t_min; nullopt when it misses the box. face: the outward normal of
+// the face the ray enters by at t0 (the first axis whose entry is latest),
+// or zero when the ray starts inside the box (t0 = t_min).
 struct Span {
   double t0, t1;
+  Vec3 face{};
 };
 std::optional<Span> clip_to_box(const Ray& ray, const double lo[3], const double hi[3], double t_min);
 

@@ -25,6 +25,10 @@ struct RenderJob {
   double t = 0;                 // time
   std::vector<double> params;   // every param, in SceneDesc::params order (empty: the defaults)
   Effects effects;
+  // false: the bounds cut solids, a primary ray entering the box where f < 0
+  // hits the box face (docs/rendering.md, step 1); true: they only clip rays,
+  // which then see inside the solid (`--open-bounds`).
+  bool open_bounds = false;
 };
 
 }  // namespace csg::render

@@ -65,7 +65,7 @@ ShadingSetup shading_setup(const SceneDesc& scene, const RenderJob& job) {
 }
 
 void surface_hits(Field& field, const SceneDesc& scene, const ShadingSetup& setup, std::span<const Ray> rays,
-                  std::span<const double> ts, std::span<SurfaceHit> out) {
+                  std::span<const double> ts, std::span<SurfaceHit> out, std::span<const Vec3> faces) {
   const std::size_t n = rays.size();
   // Every hit's six gradient samples in one batch and its material in
   // another: a few tape passes of the VM for 8 hits, not seven per hit.
@@ -90,7 +90,9 @@ void surface_hits(Field& field, const SceneDesc& scene, const ShadingSetup& setu
     const double* si = &s[6 * i];
     const Vec3 g{si[0] - si[1], si[2] - si[3], si[4] - si[5]}, d = rays[i].dir;
     const double len = std::sqrt(dot(g, g));
-    if (!(len > 0) || !std::isfinite(len)) {
+    if (!faces.empty() && dot(faces[i], faces[i]) > 0) {
+      out[i].n = faces[i];
+    } else if (!(len > 0) || !std::isfinite(len)) {
       out[i].n = -1.0 * d;
     } else {
       const Vec3 nv = (1 / len) * g;
@@ -114,9 +116,10 @@ void surface_hits(Field& field, const SceneDesc& scene, const ShadingSetup& setu
   for (std::size_t i = 0; i < n; ++i) out[i].colour = colours[i];
 }
 
-SurfaceHit surface_hit(Field& field, const SceneDesc& scene, const ShadingSetup& setup, const Ray& ray, double t) {
+SurfaceHit surface_hit(Field& field, const SceneDesc& scene, const ShadingSetup& setup, const Ray& ray, double t,
+                       Vec3 face) {
   SurfaceHit hit;
-  surface_hits(field, scene, setup, {&ray, 1}, {&t, 1}, {&hit, 1});
+  surface_hits(field, scene, setup, {&ray, 1}, {&t, 1}, {&hit, 1}, {&face, 1});
   return hit;
 }
 

@@ -36,12 +36,14 @@ ShadingSetup shading_setup(const SceneDesc& scene, const RenderJob& job);
 // The hit record at t along `ray`: normalize(grad surface) facing the ray
 // (-d where the gradient is zero or not finite), the material index (0 when
 // the scene's answer is not a valid index) and, in a scene with a point
-// colour, the colour there.
-SurfaceHit surface_hit(Field& field, const SceneDesc& scene, const ShadingSetup& setup, const Ray& ray, double t);
-// The same for n hits at once (rays[i] at ts[i]; equal lengths): the same
-// records, from two batched Field calls.
+// colour, the colour there. A non-zero `face` is a cut face of the bounds
+// (cut_face.hpp): the normal is that face's, the rest as at any hit.
+SurfaceHit surface_hit(Field& field, const SceneDesc& scene, const ShadingSetup& setup, const Ray& ray, double t,
+                       Vec3 face = {});
+// The same for n hits at once (rays[i] at ts[i]; equal lengths; faces empty
+// or one per hit): the same records, from two batched Field calls.
 void surface_hits(Field& field, const SceneDesc& scene, const ShadingSetup& setup, std::span<const Ray> rays,
-                  std::span<const double> ts, std::span<SurfaceHit> out);
+                  std::span<const double> ts, std::span<SurfaceHit> out, std::span<const Vec3> faces = {});
 
 // The renderer's ray caster, as shading needs it: the first hit at t >= t_min
 // with the given epsilon, its record filled by surface_hit.

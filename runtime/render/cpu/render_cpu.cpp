@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "runtime/render/core/cut_face.hpp"
 #include "runtime/render/core/ray_clip.hpp"
 #include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
@@ -65,6 +67,8 @@ class Worker final : public SurfaceTracer {
     const int x0 = tx * size, y0 = ty * size;
     const int w = std::min(size, job.width - x0), h = std::min(size, job.height - y0);
     rays_.assign(static_cast<std::size_t>(w * h), TileRay{});
+    entering_.clear();
+    spans_.clear();
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         TileRay& r = rays_[static_cast<std::size_t>(y * w + x)];
@@ -73,19 +77,24 @@ class Worker final : public SurfaceTracer {
           r.in_bounds = true;
           r.t0 = span->t0;
           r.t1 = span->t1;
+          entering_.push_back(r.ray);
+          spans_.push_back(*span);
         }
       }
+    if (!job.open_bounds) cut_faces();
     tiles_.cast(*field_, rays_, w, h);
     // The tile's hit records in one batch (the same records as one by one).
     hit_rays_.clear();
     hit_ts_.clear();
+    hit_faces_.clear();
     for (const TileRay& r : rays_)
       if (r.hit) {
         hit_rays_.push_back(r.ray);
         hit_ts_.push_back(r.t);
+        hit_faces_.push_back(r.face);
       }
     hits_.resize(hit_rays_.size());
-    surface_hits(shading_field(), *s_.scene, s_.setup, hit_rays_, hit_ts_, hits_);
+    surface_hits(shading_field(), *s_.scene, s_.setup, hit_rays_, hit_ts_, hits_, hit_faces_);
     std::size_t next_hit = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -95,6 +104,25 @@ class Worker final : public SurfaceTracer {
   }
 
  private:
+  // The tile's rays that enter the bounds inside the solid hit the face
+  // there (render/core's rule, one Field call), before any region is
+  // culled: a region proven f < 0 would drop them.
+  void cut_faces() {
+    inside_.resize(entering_.size());
+    enters_solid(*field_, entering_, spans_, inside_);
+    std::size_t k = 0;
+    for (TileRay& r : rays_) {
+      if (!r.in_bounds) continue;
+      if (inside_[k]) {
+        r.done = r.hit = true;
+        r.t = spans_[k].t0;
+        r.face = spans_[k].face;
+        ++stats.interval_evals;
+      }
+      ++k;
+    }
+  }
+
   void pixel(const TileRay& r, const SurfaceHit* record, image::Image& img, std::size_t index) {
     ++stats.rays;
     ++stats.primary_rays;
@@ -143,7 +171,11 @@ class Worker final : public SurfaceTracer {
   std::vector<TileRay> rays_;
   std::vector<Ray> hit_rays_;
   std::vector<double> hit_ts_;
+  std::vector<Vec3> hit_faces_;
   std::vector<SurfaceHit> hits_;
+  std::vector<Ray> entering_;  // the tile's rays that meet the bounds, and their spans
+  std::vector<Span> spans_;
+  std::vector<std::uint8_t> inside_;
 };
 
 }  // namespace

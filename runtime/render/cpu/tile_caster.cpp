@@ -36,13 +36,13 @@ void TileCaster::cast(Field& field, std::vector<TileRay>& rays, int w, int h) {
     // The tile's rays in one cast: lanes refill as rays finish.
     std::vector<TileRay*> group;
     for (TileRay& r : rays)
-      if (r.in_bounds) group.push_back(&r);
+      if (r.in_bounds && !r.done) group.push_back(&r);
     if (!group.empty()) bisect(field, group, -HUGE_VAL, HUGE_VAL);
     return;
   }
   double ta = HUGE_VAL, tb = -HUGE_VAL;
   for (const TileRay& r : rays) {
-    if (!r.in_bounds) continue;
+    if (!r.in_bounds || r.done) continue;
     ta = std::min(ta, r.t0);
     tb = std::max(tb, r.t1);
   }

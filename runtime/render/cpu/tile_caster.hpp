@@ -22,12 +22,14 @@ struct TileRay {
   bool done = false;       // hit, capped, or every segment dropped
   bool hit = false, capped = false;
   double t = 0;
+  Vec3 face{};  // non-zero: the hit is a cut face of the bounds (decided before the cast: done)
 };
 
 class TileCaster {
  public:
   TileCaster(const CpuOptions& options, double eps, std::int64_t max_steps, CpuStats& stats);
-  // rays: w x h, row-major; each ray's span already clipped.
+  // rays: w x h, row-major; each ray's span already clipped (a ray already
+  // done, such as a cut face's, is left as it is).
   void cast(Field& field, std::vector<TileRay>& rays, int w, int h);
 
   // The live rays of a rect over a depth segment: their ends in

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "runtime/render/core/cut_face.hpp"
 #include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/placed_field.hpp"
 #include "runtime/render/core/surface_shading.hpp"
@@ -79,36 +81,76 @@ class Worker final : public SurfaceTracer {
 
   void row(int j, image::Image& img) {
     const RenderJob& job = *s_.job;
-    std::array<Ray, kPacket> rays;
-    std::array<EmbreeHit, kPacket> hits;
+    std::array<Ray, kPacket> rays, rest;
+    std::array<EmbreeHit, kPacket> hits, rest_hits;
+    std::array<Vec3, kPacket> faces;
+    std::array<std::size_t, kPacket> rest_index;
     for (int i0 = 0; i0 < job.width; i0 += kPacket) {
       const std::size_t n = static_cast<std::size_t>(std::min(kPacket, job.width - i0));
-      for (std::size_t k = 0; k < n; ++k)
+      // The rays that meet a cut face are answered; Embree casts the rest.
+      std::size_t m = 0;
+      for (std::size_t k = 0; k < n; ++k) {
         rays[k] = primary_ray(s_.setup.frame, job.width, job.height, i0 + static_cast<int>(k), j);
+        faces[k] = Vec3{};
+        if (!cut_face(rays[k], hits[k], faces[k])) {
+          rest[m] = rays[k];
+          rest_index[m++] = k;
+        }
+      }
       const std::int64_t before = caster_.interval_evals();
       if (s_.options->packets) {
-        caster_.intersect8({rays.data(), n}, 0, job.eps, hits);
+        if (m > 0) caster_.intersect8({rest.data(), m}, 0, job.eps, rest_hits);
       } else {
-        for (std::size_t k = 0; k < n; ++k) hits[k] = caster_.intersect(rays[k], 0, job.eps);
+        for (std::size_t k = 0; k < m; ++k) rest_hits[k] = caster_.intersect(rest[k], 0, job.eps);
       }
+      for (std::size_t k = 0; k < m; ++k) hits[rest_index[k]] = rest_hits[k];
       stats.interval_evals += caster_.interval_evals() - before;
-      for (std::size_t k = 0; k < n; ++k) pixel(rays[k], hits[k], img, img.index(i0 + static_cast<int>(k), j));
+      for (std::size_t k = 0; k < n; ++k)
+        pixel(rays[k], hits[k], faces[k], img, img.index(i0 + static_cast<int>(k), j));
     }
   }
 
  private:
+  // render/core's cut face at the primary ray's entry into the scene's
+  // bounds, through the object whose box holds the entry point (objects
+  // whose box does not hold it have no solid there).
+  bool cut_face(const Ray& ray, EmbreeHit& hit, Vec3& face) {
+    if (s_.job->open_bounds) return false;
+    const std::optional<Span> span = clip_to_box(ray, s_.scene->bounds_lo, s_.scene->bounds_hi, 0);
+    if (!span) return false;
+    const Vec3 p = ray.origin + span->t0 * ray.dir;
+    const double c[3] = {p.x, p.y, p.z};
+    const std::vector<embree::Object>& objects = s_.embree->objects();
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      const embree::Object& o = objects[k];
+      bool holds = true;
+      for (int a = 0; a < 3; ++a) {
+        // The entry lies on a face up to rounding: a margin far above it.
+        const double margin = 0x1p-20 * (o.hi[a] - o.lo[a]) + 0x1p-40 * std::abs(c[a]);
+        holds = holds && c[a] >= o.lo[a] - margin && c[a] <= o.hi[a] + margin;
+      }
+      if (!holds) continue;
+      ++stats.interval_evals;
+      if (!enters_solid(*fields_.objects[k], ray, *span)) continue;
+      hit = EmbreeHit{true, span->t0, false, static_cast<std::uint32_t>(k)};
+      face = span->face;
+      return true;
+    }
+    return false;
+  }
+
   // Counts the ray; its hit record when it hit.
-  std::optional<SurfaceHit> record(const Ray& ray, const EmbreeHit& h, std::int64_t evals_before) {
+  std::optional<SurfaceHit> record(const Ray& ray, const EmbreeHit& h, std::int64_t evals_before, Vec3 face = {}) {
     ++stats.rays;
     stats.interval_evals += caster_.interval_evals() - evals_before;
     if (!h.hit) return std::nullopt;
     if (h.capped) ++stats.capped_rays;
-    return surface_hit(*fields_.objects[h.object], *s_.scene, s_.setup, ray, h.t);
+    return surface_hit(*fields_.objects[h.object], *s_.scene, s_.setup, ray, h.t, face);
   }
 
-  void pixel(const Ray& ray, const EmbreeHit& h, image::Image& img, std::size_t index) {
+  void pixel(const Ray& ray, const EmbreeHit& h, Vec3 face, image::Image& img, std::size_t index) {
     const std::int64_t capped_before = stats.capped_rays;
-    const std::optional<SurfaceHit> hit = record(ray, h, caster_.interval_evals());
+    const std::optional<SurfaceHit> hit = record(ray, h, caster_.interval_evals(), face);
     ++stats.primary_rays;
     stats.capped_primary += stats.capped_rays - capped_before;
     write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit));

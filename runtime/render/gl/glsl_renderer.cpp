@@ -47,6 +47,7 @@ UniformValue uniform_value(const ShaderUniform& u, const SceneDesc& scene, const
   else if (u.name == "u_eps") v = UniformValue::f1(u.name, f(job.eps));
   else if (u.name == "u_shadow_eps") v = UniformValue::f1(u.name, f(job.shadow_eps));
   else if (u.name == "u_max_steps") v = UniformValue::i1(u.name, job.max_steps);
+  else if (u.name == "u_open_bounds") v = UniformValue::i1(u.name, job.open_bounds ? 1 : 0);
   else if (u.name == "u_time") v = enclosure(job.t);
   else if (u.name == "u_reflections") v = UniformValue::i1(u.name, job.effects.reflections);
   else if (u.name == "u_transparency") v = UniformValue::f1(u.name, f(job.effects.transparency));

@@ -16,6 +16,7 @@ namespace csg::render {
 struct RayHit {
   double t = 0;         // distance along the unit ray
   bool capped = false;  // the max_steps cap answered (a conservative hit)
+  Vec3 face{};          // non-zero: a cut face of the bounds (cut_face.hpp), its outward normal
 };
 
 struct CastResult {
@@ -27,6 +28,9 @@ struct CastOptions {
   double eps = 0x1p-16;
   int max_steps = 20000;
   double t_min = 0;  // the ray starts here (transparency layers, offsets)
+  // The bounds cut solids for this ray (primary rays unless the job's
+  // open_bounds): entering the box where f < 0 is a hit on the face.
+  bool cut_faces = false;
 };
 
 // Casts against a Field inside the box [lo, hi]; not thread-safe (the Field

@@ -33,24 +33,29 @@ class Tracer final : public SurfaceTracer {
   RenderStats stats;
 
   std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
-    CastResult r = caster_.cast(ray, {eps, s_.job->max_steps, t_min});
-    ++stats.rays;
-    stats.interval_evals += r.evals;
-    if (!r.hit) return std::nullopt;
-    if (r.hit->capped) ++stats.capped_rays;
-    return surface_hit(*field_, *s_.scene, s_.setup, ray, r.hit->t);
+    return cast(ray, {eps, s_.job->max_steps, t_min});
   }
 
   // A whole primary pixel: transparency layers composited front to back.
+  // Only the primary ray meets the bounds' cut faces (docs/rendering.md).
   void pixel(const Ray& ray, image::Image& img, std::size_t index) {
     const std::int64_t capped_before = stats.capped_rays;
-    const std::optional<SurfaceHit> hit = trace(ray, 0, s_.job->eps);
+    const std::optional<SurfaceHit> hit = cast(ray, {s_.job->eps, s_.job->max_steps, 0, !s_.job->open_bounds});
     ++stats.primary_rays;
     stats.capped_primary += stats.capped_rays - capped_before;
     write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, ray, hit));
   }
 
  private:
+  std::optional<SurfaceHit> cast(const Ray& ray, const CastOptions& options) {
+    CastResult r = caster_.cast(ray, options);
+    ++stats.rays;
+    stats.interval_evals += r.evals;
+    if (!r.hit) return std::nullopt;
+    if (r.hit->capped) ++stats.capped_rays;
+    return surface_hit(*field_, *s_.scene, s_.setup, ray, r.hit->t, r.hit->face);
+  }
+
   static std::unique_ptr<Field> bound_clone(const Shared& s) {
     std::unique_ptr<Field> f = s.field->clone();
     f->set_inputs(s.job->t, s.setup.params);

@@ -38,7 +38,7 @@ void main() {
   int layer = 0;
   bool any = false, chain_open = false;
   for (;;) {
-    Hit h = cast_ray(ro, rd, rtmin, reps);
+    Hit h = cast_ray(ro, rd, rtmin, reps, kind == RAY_CAMERA && layer == 0 && u_open_bounds == 0);
     if (kind == RAY_CAMERA && layer == 0) o_steps = float(h.steps);
     float vis = 1.0;
     bool ended = false;  // the chain's color is final in acc
@@ -55,7 +55,7 @@ void main() {
       if (kind == RAY_REFLECT && ++bounce >= MAX_BOUNCES) ended = true;
     }
     if (!ended && kind != RAY_SHADOW) {
-      n = hit_normal(p, d);
+      n = h.face != vec3(0.0) ? h.face : hit_normal(p, d);
       m = material_at(p);
       if (kind == RAY_CAMERA) {
         if (layer == 0) {

@@ -2,17 +2,24 @@
 // from the backend's scene part: F_interval, ray_axis, INF, B_LO, B_HI and
 // the uniform u_max_steps (docs/glsl-interface.md).
 
-// Slab test against the bounds: [t0, t1] with t0 >= tmin, false when empty.
-bool ray_box(vec3 o, vec3 d, float tmin, out float t0, out float t1) {
+// Slab test against the bounds: [t0, t1] with t0 >= tmin, false when empty;
+// face: the outward normal of the face entered at t0 (the first axis whose
+// entry is latest), zero when the ray starts inside (t0 = tmin).
+bool ray_box(vec3 o, vec3 d, float tmin, out float t0, out float t1, out vec3 face) {
   t0 = tmin;
   t1 = INF;
+  face = vec3(0.0);
   for (int i = 0; i < 3; i++) {
     if (d[i] == 0.0) {
       if (o[i] < B_LO[i] || o[i] > B_HI[i]) return false;
       continue;
     }
     float a = (B_LO[i] - o[i]) / d[i], b = (B_HI[i] - o[i]) / d[i];
-    t0 = max(t0, min(a, b));
+    if (min(a, b) > t0) {
+      t0 = min(a, b);
+      face = vec3(0.0);
+      face[i] = d[i] > 0.0 ? -1.0 : 1.0;
+    }
     t1 = min(t1, max(a, b));
   }
   return t0 <= t1;
@@ -22,6 +29,7 @@ struct Hit {
   bool hit;
   float t;    // along the unit ray; INF for a miss
   int steps;  // interval evaluations; negative when the cap answered
+  vec3 face;  // non-zero: a cut face of the bounds, its outward normal
 };
 // End of segment k of 2^depth equal parts of [t0, t1]: a function of
 // k / 2^depth alone, so siblings share their end exactly (no gaps).
@@ -38,10 +46,25 @@ float seg_end(float t0, float t1, uint k, int depth) {
 // (llvmpipe allows 65535 iterations of all loops together, per fragment
 // group). Either way a conservative hit, never a silent miss.
 // main calls it once (one loop serves every ray), so the field is compiled once.
-Hit cast_ray(vec3 o, vec3 d, float tmin, float eps) {
-  Hit h = Hit(false, INF, 0);
+// With cut (primary rays, unless the bounds are open) a ray that enters the
+// bounds by a face where F over the entry point lies below 0 hits there
+// (docs/rendering.md, step 1), as the CPU renderers' cut_face.hpp decides.
+Hit cast_ray(vec3 o, vec3 d, float tmin, float eps, bool cut) {
+  Hit h = Hit(false, INF, 0, vec3(0.0));
   float t0, t1;
-  if (!ray_box(o, d, tmin, t0, t1)) return h;
+  vec3 face;
+  if (!ray_box(o, d, tmin, t0, t1, face)) return h;
+  if (cut && face != vec3(0.0)) {
+    vec2 T0 = vec2(t0, t0);
+    vec2 F0 = F_interval(ray_axis(o.x, d.x, T0), ray_axis(o.y, d.y, T0), ray_axis(o.z, d.z, T0));
+    if (F0.x <= F0.y && F0.y < 0.0) {  // not empty (lo > hi), not NaN, below 0
+      h.hit = true;
+      h.t = t0;
+      h.steps = 1;
+      h.face = face;
+      return h;
+    }
+  }
   uint k = 0u;
   int depth = 0;
   int steps = 0;
