@@ -216,6 +216,24 @@ with tempfile.TemporaryDirectory() as tmp:
         header = png_header(out_png)
         report(f"{backend} png is 9x9 8-bit RGBA", [] if header == (9, 9, 8, 6) else [f"IHDR {header}"], "", "")
         check_image(f"{backend} png: hits by alpha", out_png, {"size": "9x9", "channels": "R G B A", "hits": hits})
+    # The bounds cut solids (docs/rendering.md, step 1): an infinite cylinder
+    # seen from above along its axis, through its top cut at z = 2 (depth 4),
+    # every ray inside the disc. --open-bounds: an open pipe, seen through.
+    tube = os.path.join(tmp, "tube.csg")
+    with open(tube, "w") as f:
+        f.write("scene main bounds(vec3(-2), vec3(2)) = x^2 + y^2 - 1;\n")
+    down = ["--size", "3x3", "--camera", "eye=0.3,0,6,at=0.3,0,0,up=0,1,0,ortho=0.5"]
+    for backend in ["reference", "cpu"]:
+        out_exr = os.path.join(tmp, f"tube_{backend}.exr")
+        check(f"render {backend} cut cylinder", ["render", tube, "-o", out_exr, "--backend", backend] + down, 0)
+        check_image(f"{backend}: the cut disc at the box face", out_exr,
+                    {"size": "3x3", "channels": exr_channels, "hits": 9, "depth_tol": 2.0 ** -20,
+                     "pixels": [(1, 1, 4.0, 0), (0, 2, 4.0, 0)]})
+        check(f"render {backend} --open-bounds", ["render", tube, "-o", out_exr, "--backend", backend,
+                                                 "--open-bounds"] + down, 0)
+        check_image(f"{backend} --open-bounds: the open pipe, seen through", out_exr,
+                    {"size": "3x3", "channels": exr_channels, "hits": 0, "depth_tol": 0,
+                     "pixels": [(1, 1, math.inf, miss)]})
     check("render bad extension", ["render", SPHERE, "-o", os.path.join(tmp, "s.jpg")], 2, err_has=".png or .exr")
     check("render bad size", ["render", SPHERE, "-o", png, "--size", "0x10"], 2, err_has="--size")
     check("render bad eps", ["render", SPHERE, "-o", png, "--eps", "-1"], 2, err_has="--eps")

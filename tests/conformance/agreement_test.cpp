@@ -205,6 +205,29 @@ INSTANTIATE_TEST_SUITE_P(Scenes, OrthoAgreement,
                                            "tests/data/vm/quarter.vm"),
                          file_name);
 
+// The cut face (docs/rendering.md, step 1): tests/conformance/cut_face_test's
+// cylinder clipped by its box, solid (the default) and open, on every backend
+// against the oracle, which is itself the reference renderer bit for bit.
+class CutFaceAgreement : public ::testing::TestWithParam<const Backend*> {};
+
+TEST_P(CutFaceAgreement, MatchesTheOracle) {
+  const Backend& b = *GetParam();
+  Scene s = compile_text(kCutCylinderText);
+  ASSERT_NE(s.fn, nullptr);
+  for (const bool open : {false, true}) {
+    driver::SceneJob job = job_for(s, kSize);
+    job.open_bounds = open;
+    const std::string key = std::string("cut cylinder|") + (open ? "open" : "solid");
+    if (&b != &oracle_backend()) {
+      expect_agreement(key, job, key, b);
+      continue;
+    }
+    const Rendered& r = cached_render(reference_backend(), key, job);
+    EXPECT_EQ(pixels_not_bit_equal(cached_render(b, key, job).img, r.img, key + ": embree against reference"), 0);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Backends, CutFaceAgreement, ::testing::ValuesIn(all_backends()), BackendName());
+
 // The cpu renderer (its default, and each mode of cpu_modes()) against the
 // reference on a handful of paper scenes, with the same tolerances (its
 // traits are float's).

@@ -19,7 +19,8 @@ const Case kCases[] = {
     {"sphere", "scene main bounds(vec3(-1.2), vec3(1.2)) = x^2 + y^2 + z^2 - 1;", {{1, 1, 1}, {0, 0, 0}, 1}},
     {"ellipsoid", "scene main bounds(vec3(-2.2, -2.2, -1.2), vec3(2.2, 2.2, 1.2)) = 0.25 * x^2 + 0.25 * y^2 + z^2 - 1;",
      {{0.25, 0.25, 1}, {0, 0, 0}, 1}},
-    // Clipped by the bounds at z = +-2: rays entering through a cap see the inner wall.
+    // Clipped by the bounds at z = +-2: rays entering through a cap meet the cut disc
+    // (check_quadric's cut face; with open bounds they would see the inner wall).
     {"cylinder", "scene main bounds(vec3(-1.2, -1.2, -2), vec3(1.2, 1.2, 2)) = x^2 + y^2 - 1;", {{1, 1, 0}, {0, 0, 0}, 1}},
 };
 

@@ -29,6 +29,13 @@ render::Effects effects_of(const ExampleScene& e);
 
 driver::SceneJob job_for(const Scene& s, int size, double eps = 0x1p-16);
 
+// An infinite cylinder along z (radius 1) clipped by its box [-2, 2]^3,
+// painted material 1 ("red"): with solid bounds it shows its cut discs
+// (docs/rendering.md, step 1; cut_face_test, CutFaceAgreement).
+inline constexpr const char* kCutCylinderText =
+    "let red = material(color: vec3(0.9, 0.2, 0.2));\n"
+    "scene main bounds(vec3(-2), vec3(2)) = paint(x^2 + y^2 - 1, red);\n";
+
 // The part of the ray inside the box [lo, hi], t >= 0.
 std::optional<render::Span> box_span(const render::Ray& r, render::Vec3 lo, render::Vec3 hi);
 

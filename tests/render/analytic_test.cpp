@@ -35,12 +35,15 @@ TEST(Analytic, Ellipsoid) {
 }
 
 TEST(Analytic, CylinderClippedByBounds) {
-  // Rays entering through the bounds' z faces start inside: they see the
-  // wall from inside (the first sign change), not a cap.
+  // With open bounds, rays entering through the bounds' z faces start
+  // inside: they see the wall from inside (the first sign change), not a cap
+  // (the default's cut face: tests/conformance, cut_face_test).
   Scene s = compile_scene("scene main bounds(vec3(-1.2, -1.2, -1), vec3(1.2, 1.2, 1)) = x^2 + y^2 - 0.64;");
   ASSERT_NE(s.fn, nullptr);
   Quadric cyl{{1, 1, 0}, {0, 0, 0}, 0.64};
-  expect_clean(check_against_quadric(job_for(s, kSize), cyl), kSize * kSize / 10);
+  driver::SceneJob job = job_for(s, kSize);
+  job.open_bounds = true;
+  expect_clean(check_against_quadric(job, cyl), kSize * kSize / 10);
 }
 
 TEST(Analytic, SphereFarFromTheOrigin) {
