@@ -1,5 +1,6 @@
 #include "runtime/render/core/cut_face.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -37,6 +38,20 @@ void enters_solid(Field& field, std::span<const Ray> rays, std::span<const Span>
     which.push_back(i);
   }
   if (which.empty()) return;
+  // One box around every entry point first: where the field is proven >= 0
+  // over it, each point's enclosure (which holds the real value there too)
+  // reaches 0 or above, and no ray can enter the solid. The same answers
+  // as ray by ray, for one evaluation where the bounds are clear.
+  if (which.size() > 1) {
+    ia::Interval<double> hull[3] = {xs[0], ys[0], zs[0]};
+    for (std::size_t k = 1; k < which.size(); ++k) {
+      hull[0] = ia::Interval<double>::of(std::min(hull[0].lo, xs[k].lo), std::max(hull[0].hi, xs[k].hi));
+      hull[1] = ia::Interval<double>::of(std::min(hull[1].lo, ys[k].lo), std::max(hull[1].hi, ys[k].hi));
+      hull[2] = ia::Interval<double>::of(std::min(hull[2].lo, zs[k].lo), std::max(hull[2].hi, zs[k].hi));
+    }
+    const ia::Interval<double> f = field.box(hull[0], hull[1], hull[2]);
+    if (!f.is_empty() && f.lo >= 0) return;  // NaN or empty: no conclusion
+  }
   fs.resize(which.size());
   field.boxes(BoxBatch<double>{xs, ys, zs}, fs);
   for (std::size_t k = 0; k < which.size(); ++k) out[which[k]] = below_zero(fs[k]) ? 1 : 0;

@@ -21,8 +21,9 @@ namespace csg::render {
 // the entry and answers a hit within eps of it.
 bool enters_solid(Field& field, const Ray& ray, const Span& span);
 
-// The same for n rays in one Field call: out[i] for rays[i] over spans[i]
-// (equal lengths).
+// The same for n rays: out[i] for rays[i] over spans[i] (equal lengths),
+// the same answers from one Field call over the hull of the entry points
+// where it proves f >= 0 there, else one batch call.
 void enters_solid(Field& field, std::span<const Ray> rays, std::span<const Span> spans, std::span<std::uint8_t> out);
 
 }  // namespace csg::render

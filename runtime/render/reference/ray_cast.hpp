@@ -1,7 +1,8 @@
 #pragma once
 // One ray against one scene by depth-first interval bisection
 // (docs/rendering.md, "Ray casting by interval bisection"), in double:
-// clipped to the bounds, then render/core's SegmentBisector.
+// clipped to the bounds, then (unless the ray meets a cut face there,
+// cut_face.hpp) render/core's SegmentBisector.
 #include <cstdint>
 #include <optional>
 #include <vector>
