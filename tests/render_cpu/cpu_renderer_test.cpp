@@ -133,6 +133,35 @@ TEST(CpuRenderer, WithoutCullingIsTheReferenceBitForBit) {
   }
 }
 
+TEST(CpuRenderer, CutFacesAreTheReferenceOnes) {
+  // Three cylinders cut by the box (docs/rendering.md, step 1): a tile's
+  // rays decided together (hull first, then one batch) answer as the
+  // reference does ray by ray; region culling never drops one, as the cut
+  // faces are decided before any region is.
+  Compiled c = compile("examples/paper/fig2_cylinders_union.csg");
+  ASSERT_NE(c.fn, nullptr);
+  const driver::SceneJob job = job_of(c, 40, 40);
+  const image::Image ref = driver::render_with_reference(job, nullptr);
+  CpuOptions o;
+  o.region_cull = false;
+  o.float_boxes = false;
+  expect_same_bits(ref, driver::render_with_cpu(job, o, nullptr), "no culling, double boxes");
+  for (const bool float_boxes : {false, true}) {
+    o.region_cull = true;
+    o.float_boxes = float_boxes;
+    const image::Image cpu = driver::render_with_cpu(job, o, nullptr);
+    int faces = 0;
+    for (std::size_t p = 0; p < ref.depth.size(); ++p) {
+      const float* n = &ref.normal[3 * p];
+      if (std::fabs(n[0]) != 1 && std::fabs(n[1]) != 1 && std::fabs(n[2]) != 1) continue;  // not a cut face
+      ++faces;
+      EXPECT_EQ(cpu.depth[p], ref.depth[p]) << "pixel " << p << (float_boxes ? " float" : " double");
+      EXPECT_EQ(cpu.material[p], ref.material[p]) << "pixel " << p;
+    }
+    EXPECT_GT(faces, 40 * 40 / 20);  // 149 of 1600
+  }
+}
+
 TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
   // Culling changes where the per-ray leaves fall, so an answer may move
   // within the band where the enclosure of an eps leaf holds 0 (tangle's
