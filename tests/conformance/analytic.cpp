@@ -64,7 +64,7 @@ AnalyticReport check_quadric(const Backend& b, const Rendered& r, const driver::
             ++rep.mask_errors, fail(at + " misses its cut face at t = " + std::to_string(span->t0));
             continue;
           }
-          const double t = img.depth[p], tol = 4 * u * std::max(1.0, span->t0) + 2 * pos_slop;
+          const double t = double{img.depth[p]}, tol = 4 * u * std::max(1.0, span->t0) + 2 * pos_slop;
           rep.worst_depth_ratio = std::max(rep.worst_depth_ratio, std::fabs(t - span->t0) / tol);
           if (std::fabs(t - span->t0) > tol)
             ++rep.depth_errors, fail(at + " cut face depth " + std::to_string(t) + " vs " + std::to_string(span->t0));

@@ -65,7 +65,7 @@ TEST_P(CutFace, TheCylinderShowsItsCutDiscAndOpenBoundsTheInnerWall) {
   ASSERT_EQ(solid.img.width, kSize);
   const std::size_t p = solid.img.index(i, j);
   ASSERT_TRUE(solid.img.hit(i, j));
-  EXPECT_NEAR(solid.img.depth[p], c.t0, tol) << "the box face's depth";
+  EXPECT_NEAR(double{solid.img.depth[p]}, c.t0, tol) << "the box face's depth";
   EXPECT_GE(normal_cos(solid.img, p, {0, 0, 1}), 1 - 1e-6) << "the face's outward normal";
   EXPECT_EQ(solid.img.material[p], 1u) << "the shape's material, not the default";
   EXPECT_EQ(solid.capped, 0);
@@ -78,7 +78,7 @@ TEST_P(CutFace, TheCylinderShowsItsCutDiscAndOpenBoundsTheInnerWall) {
       ++on_disc;
       const std::size_t k = solid.img.index(x, y);
       ASSERT_TRUE(solid.img.hit(x, y)) << x << "," << y;
-      EXPECT_NEAR(solid.img.depth[k], q.t0, depth_tol(b, q.t0)) << x << "," << y;
+      EXPECT_NEAR(double{solid.img.depth[k]}, q.t0, depth_tol(b, q.t0)) << x << "," << y;
       EXPECT_EQ(solid.img.material[k], 1u) << x << "," << y;
     }
   EXPECT_GT(on_disc, kSize * kSize / 20);
@@ -89,7 +89,7 @@ TEST_P(CutFace, TheCylinderShowsItsCutDiscAndOpenBoundsTheInnerWall) {
   const std::optional<double> wall = cylinder.first_root(c.ray, c.t0, c.t1);
   ASSERT_TRUE(wall.has_value());
   EXPECT_GT(*wall, c.t0 + 1);
-  EXPECT_NEAR(open.img.depth[p], *wall, 1e-3) << "the inner wall's depth";
+  EXPECT_NEAR(double{open.img.depth[p]}, *wall, 1e-3) << "the inner wall's depth";
   render::Vec3 n = render::normalize(cylinder.gradient(c.ray.origin + *wall * c.ray.dir));
   if (render::dot(n, c.ray.dir) > 0) n = -1.0 * n;
   EXPECT_GE(normal_cos(open.img, p, n), 1 - 1e-4);
