@@ -54,25 +54,29 @@ Hit cast_ray(vec3 o, vec3 d, float tmin, float eps, bool cut) {
   float t0, t1;
   vec3 face;
   if (!ray_box(o, d, tmin, t0, t1, face)) return h;
-  if (cut && face != vec3(0.0)) {
-    vec2 T0 = vec2(t0, t0);
-    vec2 F0 = F_interval(ray_axis(o.x, d.x, T0), ray_axis(o.y, d.y, T0), ray_axis(o.z, d.z, T0));
-    if (F0.x <= F0.y && F0.y < 0.0) {  // not empty (lo > hi), not NaN, below 0
-      h.hit = true;
-      h.t = t0;
-      h.steps = 1;
-      h.face = face;
-      return h;
-    }
-  }
   uint k = 0u;
   int depth = 0;
   int steps = 0;
+  // The cut face's test takes the loop's first turn, so that F_interval
+  // keeps one call site (llvmpipe inlines the field at each); it is not a
+  // step of the bisection (the CPU renderers do not count it either).
+  bool entry = cut && face != vec3(0.0);
   while (steps < u_max_steps) {
     float a = seg_end(t0, t1, k, depth), b = seg_end(t0, t1, k + 1u, depth);
-    steps++;
-    vec2 T = vec2(min(a, b), max(a, b));
+    vec2 T = entry ? vec2(t0, t0) : vec2(min(a, b), max(a, b));
     vec2 F = F_interval(ray_axis(o.x, d.x, T), ray_axis(o.y, d.y, T), ray_axis(o.z, d.z, T));
+    if (entry) {
+      entry = false;
+      if (F.x <= F.y && F.y < 0.0) {  // not empty (lo > hi), not NaN, below 0
+        h.hit = true;
+        h.t = t0;
+        h.steps = 1;
+        h.face = face;
+        return h;
+      }
+      continue;
+    }
+    steps++;
     if ((F.x <= 0.0 && 0.0 <= F.y) || isnan(F.x) || isnan(F.y)) {
       float m = seg_end(t0, t1, 2u * k + 1u, depth + 1);
       if (b - a <= eps || m <= T.x || m >= T.y || depth >= 30) {
