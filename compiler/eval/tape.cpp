@@ -42,7 +42,7 @@ std::uint32_t take_slot(TapeScratch& s, std::uint32_t& num_slots) {
 }  // namespace
 
 Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, std::span<const std::size_t> roots,
-                     TapeScratch& s) {
+                     TapeScratch& s, std::vector<std::uint32_t>* source) {
   const std::size_t n = tape.instrs.size();
   CSG_CHECK(choices.size() == n, "choices do not match the tape");
   CSG_CHECK(roots.size() <= 4, "a tape has at most 4 results");
@@ -108,6 +108,11 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
     out.instrs[i] = s.reversed[k];
     for (std::size_t a = 0; a < arity(out.instrs[i]); ++a) out.args[i][a] = renumber(s.reversed_args[k][a]);
   }
+  if (source) {
+    source->resize(kept);
+    for (std::size_t i = 0; i < n; ++i)
+      if (choices[i] == kBoth && s.slot[i] != kNone) (*source)[renumber(static_cast<std::uint32_t>(i))] = static_cast<std::uint32_t>(i);
+  }
   for (std::size_t r = 0; r < out.num_results; ++r) out.result_pos[r] = renumber(out.result_pos[r]);
   return out;
 }
@@ -150,9 +155,33 @@ constexpr std::size_t kFieldRoot[] = {kAllField};
 constexpr std::size_t kAllRoots[] = {kAllField, kAllMaterial, kAllSurface};
 
 // The field's part of an all tape (from the all tape already pruned: shorter).
-Tape field_tape(const Tape& all, TapeScratch& scratch) {
+Tape field_tape(const Tape& all, TapeScratch& scratch, std::vector<std::uint32_t>& field_in_all) {
   scratch.undecided.assign(all.instrs.size(), kBoth);  // specialize_tape's sweeps leave it alone
-  return specialize_tape(all, scratch.undecided, kFieldRoot, scratch);
+  return specialize_tape(all, scratch.undecided, kFieldRoot, scratch, &field_in_all);
+}
+
+// Scene::float_box_decides for one op: the double point value is the real
+// result of its operands correctly rounded (or exact), and the float interval
+// op encloses that real result, so it lies in the float enclosure whose
+// bounds are floats; libm functions, pown's products, fract, mod and the
+// blends round more than once.
+bool float_box_decides(ir::Op op) {
+  switch (op) {
+    case ir::Op::Const: case ir::Op::X: case ir::Op::Y: case ir::Op::Z: case ir::Op::T: case ir::Op::Param:
+    case ir::Op::Add: case ir::Op::Sub: case ir::Op::Mul: case ir::Op::Div: case ir::Op::Neg:
+    case ir::Op::Recip: case ir::Op::Sqr: case ir::Op::Sqrt: case ir::Op::Abs: case ir::Op::Sign:
+    case ir::Op::Min: case ir::Op::Max: case ir::Op::Floor: case ir::Op::Ceil: case ir::Op::Trunc:
+    case ir::Op::Lt: case ir::Op::Le: case ir::Op::Gt: case ir::Op::Ge: case ir::Op::Eq: case ir::Op::Ne:
+    case ir::Op::BConst: case ir::Op::And: case ir::Op::Or: case ir::Op::Not: case ir::Op::Select:
+      return true;
+    case ir::Op::Pown: case ir::Op::Pow: case ir::Op::Cbrt: case ir::Op::Exp: case ir::Op::Log:
+    case ir::Op::Sin: case ir::Op::Cos: case ir::Op::Tan: case ir::Op::Atan2: case ir::Op::Fract:
+    case ir::Op::Mod: case ir::Op::RUnion: case ir::Op::SmoothUnion: case ir::Op::PaskoUnion:
+    case ir::Op::Asin: case ir::Op::Acos: case ir::Op::Atan: case ir::Op::Sinh: case ir::Op::Cosh:
+    case ir::Op::Tanh: case ir::Op::Log10:
+      return false;
+  }
+  return false;
 }
 }  // namespace
 
@@ -162,8 +191,10 @@ std::shared_ptr<const Scene> make_scene(ir::Function fn) {
   auto s = std::make_shared<Scene>();
   const ir::ValueId roots[] = {fn.field, fn.material, fn.surface};
   s->all = build_tape(fn, roots, scratch);
-  s->field = field_tape(s->all, scratch);
+  s->field = field_tape(s->all, scratch, s->field_in_all);
   s->num_params = s->all.num_params;
+  s->float_box_decides = std::all_of(s->all.instrs.begin(), s->all.instrs.end(),
+                                     [](const Instr& in) { return float_box_decides(in.op); });
   if (fn.colour) {
     s->colour = build_tape(fn, *fn.colour, scratch);
     s->num_params = std::max(s->num_params, s->colour.num_params);
@@ -177,9 +208,10 @@ std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<cons
   if (std::none_of(choices.begin(), choices.end(), [](std::uint8_t c) { return c != kBoth; })) return nullptr;
   auto s = std::make_shared<Scene>();
   s->all = specialize_tape(scene.all, choices, kAllRoots, scratch);
-  s->field = field_tape(s->all, scratch);
+  s->field = field_tape(s->all, scratch, s->field_in_all);
   s->colour = scene.colour;  // evaluated only at hits: kept whole
   s->num_params = std::max(s->all.num_params, s->colour.num_params);
+  s->float_box_decides = scene.float_box_decides;  // its ops are some of the parent's
   return s;
 }
 

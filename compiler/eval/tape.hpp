@@ -62,8 +62,9 @@ enum Choice : std::uint8_t { kBoth = 0, kOperand0 = 1, kOperand1 = 2, kOperand2 
 // assigns slots (a value's slot is taken at its last use, seen first, and
 // freed where it is written), so the working set is the peak number of
 // values alive at once. Only scratch's buffers and the result allocate.
+// With `source`, also each new instruction's position in `tape`.
 Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, std::span<const std::size_t> roots,
-                     TapeScratch& scratch);
+                     TapeScratch& scratch, std::vector<std::uint32_t>* source = nullptr);
 
 // A scene ready to evaluate: the tapes built from its function. Immutable
 // and shared between the Fields that use it.
@@ -72,6 +73,12 @@ struct Scene {
   Tape all;    // roots: field, material, surface
   Tape colour;  // roots: the colour result's r, g, b, specular (no results without one)
   std::size_t num_params = 0;
+  std::vector<std::uint32_t> field_in_all;  // per field instruction, its position in `all`
+  // Whether every op of `all` is exact or correctly rounded in double and
+  // float points (point_ops.hpp) and enclosed by its float interval op, so
+  // that a float box's enclosures hold the double point values too, and a
+  // choice the float box proves alone holds for double and float points.
+  bool float_box_decides = false;
 };
 enum : std::size_t { kAllField = 0, kAllMaterial = 1, kAllSurface = 2 };
 

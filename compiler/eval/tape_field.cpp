@@ -10,6 +10,20 @@ namespace csg::eval {
 
 using render::check_sizes;
 
+namespace {
+// What a call needs only while it runs, kept per thread.
+struct ThreadScratch {
+  Vm vm;
+  TapeScratch tape;
+  std::vector<std::uint8_t> choices, field_choices;
+};
+ThreadScratch& scratch() {
+  thread_local ThreadScratch s;
+  return s;
+}
+Vm& vm() { return scratch().vm; }
+}  // namespace
+
 TapeField::TapeField(std::shared_ptr<const Scene> scene, std::shared_ptr<const Scene> base,
                      std::vector<double> defaults)
     : scene_(std::move(scene)), base_(std::move(base)), defaults_(std::move(defaults)), params_(defaults_) {
@@ -33,17 +47,46 @@ void TapeField::set_inputs(double t, std::span<const double> params) {
     scene_ = base_;
     base_ = nullptr;
   }
+  lanes_.tape = nullptr;  // recorded under the old inputs
   t_ = t;
   params_ = std::move(next);
 }
 
+bool TapeField::recorded_choices(const render::Region& region, std::vector<std::uint8_t>& choices) const {
+  if (!scene_->float_box_decides || lanes_.tape != &scene_->field) return false;
+  const ia::Interval<float> x = enclose<float>(region.lo[0], region.hi[0]),
+                            y = enclose<float>(region.lo[1], region.hi[1]),
+                            z = enclose<float>(region.lo[2], region.hi[2]);
+  const auto same = [](ia::Interval<float> a, ia::Interval<float> b) { return a.lo == b.lo && a.hi == b.hi; };
+  for (std::size_t e = 0; e < lanes_.boxes.size(); ++e) {
+    const LaneChoices::Box& b = lanes_.boxes[e];
+    if (!same(b.x, x) || !same(b.y, y) || !same(b.z, z)) continue;
+    // The field tape's choices, at their positions in the all tape; the
+    // all tape's other choices (material and surface only) stay undecided.
+    std::vector<std::uint8_t>& field = scratch().field_choices;
+    field.resize(scene_->field.instrs.size());
+    lanes_.of_box(e, field);
+    choices.assign(scene_->all.instrs.size(), kBoth);
+    for (std::size_t i = 0; i < field.size(); ++i) choices[scene_->field_in_all[i]] = field[i];
+    return true;
+  }
+  return false;
+}
+
 std::unique_ptr<TapeField> TapeField::specialized(const render::Region& region) const {
-  choices_.resize(scene_->all.instrs.size());
-  vm_.choices(scene_->all, region, inputs(), choices_);
-  std::shared_ptr<const Scene> s = specialize_scene(*scene_, choices_, scratch_);
+  ThreadScratch& t = scratch();
+  if (recorded_choices(region, t.choices)) {
+    ++from_boxes_;
+  } else {
+    t.choices.resize(scene_->all.instrs.size());
+    t.vm.choices(scene_->all, region, inputs(), t.choices);
+  }
+  records_ = true;
+  std::shared_ptr<const Scene> s = specialize_scene(*scene_, t.choices, t.tape);
   auto f = std::make_unique<TapeField>(s ? s : scene_, s ? (base_ ? base_ : scene_) : base_, defaults_);
   f->t_ = t_;
   f->params_ = params_;
+  f->records_ = true;
   return f;
 }
 
@@ -53,35 +96,36 @@ std::unique_ptr<render::Field> TapeField::specialize(const render::Region& regio
 
 void TapeField::points(render::PointBatch<double> p, std::span<double> out) {
   check_sizes(p, out.size());
-  vm_.points(scene_->field, 0, p, out, inputs());
+  vm().points(scene_->field, 0, p, out, inputs());
 }
 void TapeField::points(render::PointBatch<float> p, std::span<float> out) {
   check_sizes(p, out.size());
-  vm_.points(scene_->field, 0, p, out, inputs());
+  vm().points(scene_->field, 0, p, out, inputs());
 }
 void TapeField::boxes(render::BoxBatch<double> b, std::span<ia::Interval<double>> out) {
   check_sizes(b, out.size());
-  vm_.boxes(scene_->field, b, out, inputs());
+  vm().boxes(scene_->field, b, out, inputs());
 }
 void TapeField::boxes(render::BoxBatch<float> b, std::span<ia::Interval<float>> out) {
   check_sizes(b, out.size());
-  vm_.boxes8(scene_->field, b, out, inputs());
+  const bool record = records_ && scene_->float_box_decides;
+  vm().boxes8(scene_->field, b, out, inputs(), record ? &lanes_ : nullptr);
 }
 void TapeField::gradients(render::PointBatch<double> p, std::span<render::FieldGradient<double>> out) {
   check_sizes(p, out.size());
-  vm_.gradients(scene_->field, p, out, inputs());
+  vm().gradients(scene_->field, p, out, inputs());
 }
 void TapeField::gradients(render::PointBatch<float> p, std::span<render::FieldGradient<float>> out) {
   check_sizes(p, out.size());
-  vm_.gradients(scene_->field, p, out, inputs());
+  vm().gradients(scene_->field, p, out, inputs());
 }
 void TapeField::surface_points(render::PointBatch<double> p, std::span<double> out) {
   check_sizes(p, out.size());
-  vm_.points(scene_->all, kAllSurface, p, out, inputs());
+  vm().points(scene_->all, kAllSurface, p, out, inputs());
 }
 void TapeField::materials(render::PointBatch<double> p, std::span<double> out) {
   check_sizes(p, out.size());
-  vm_.points(scene_->all, kAllMaterial, p, out, inputs());
+  vm().points(scene_->all, kAllMaterial, p, out, inputs());
 }
 
 void TapeField::colours(render::PointBatch<double> p, std::span<render::PointColour> out) {
@@ -89,7 +133,7 @@ void TapeField::colours(render::PointBatch<double> p, std::span<render::PointCol
   if (scene_->colour.num_results == 0) throw std::logic_error("TapeField: the scene has no colour result");
   channel_.resize(out.size());
   for (std::size_t k = 0; k < 4; ++k) {
-    vm_.points(scene_->colour, k, p, std::span<double>(channel_), inputs());
+    vm().points(scene_->colour, k, p, std::span<double>(channel_), inputs());
     for (std::size_t i = 0; i < out.size(); ++i) out[i].channel[k] = channel_[i];
   }
 }

@@ -2,8 +2,10 @@
 // The tape VM behind the renderers' Field interface (runtime/render/core/
 // field.hpp): clones share the immutable Scene and own their scratch;
 // specialize(region) prunes the min/max/select decided over the region.
-// specialize() is const but uses this Field's scratch: like every other
-// call, one thread at a time per Field (threads specialize their own clone).
+// The VM's and the specialization's scratch is per thread (a subdivision
+// makes a Field per rect: each its own would allocate it anew); like every
+// other call, specialize() runs one thread at a time per Field (threads
+// specialize their own clone).
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,18 +41,28 @@ class TapeField final : public render::Field {
   const Scene& scene() const { return *scene_; }
   // Instructions on the field's tape: what a box or point costs.
   std::size_t tape_length() const { return scene_->field.instrs.size(); }
+  // How many of this field's specializations took their choices from its
+  // last float box batch (no box pass of their own).
+  std::size_t specializations_from_boxes() const { return from_boxes_; }
 
  private:
   Inputs inputs() const { return {t_, params_}; }
+  // `choices` (one per instruction of the all tape) for `region` from the
+  // last float box batch, where it holds region's float box and the float
+  // box decides alone; else false.
+  bool recorded_choices(const render::Region& region, std::vector<std::uint8_t>& choices) const;
 
   std::shared_ptr<const Scene> scene_;
   std::shared_ptr<const Scene> base_;
   std::vector<double> defaults_;
   std::vector<double> params_;
   double t_ = 0;
-  mutable Vm vm_;
-  mutable std::vector<std::uint8_t> choices_;
-  mutable TapeScratch scratch_;
+  // Float box batches record their choices once this field specializes (or
+  // came from a specialization): a subdivision specializes the boxes it
+  // just evaluated.
+  mutable bool records_ = false;
+  LaneChoices lanes_;
+  mutable std::size_t from_boxes_ = 0;
   std::vector<double> channel_;  // one colour channel of a batch
 };
 

@@ -2,9 +2,11 @@
 // The tape VM: evaluates a Tape over batches (docs/eval.md). Points run in
 // blocks of 8 lanes per instruction (one dispatch per 8 points), float boxes
 // in Interval8f (AVX2 where the build has it), double boxes and gradients one
-// element at a time. A Vm owns its scratch: not thread-safe, one per Field.
+// element at a time. A Vm owns its scratch: not thread-safe (TapeField keeps
+// one per thread).
 // Results are bit-equal to the interpreter's (compiler/ir/interpreter.cpp):
 // the same formulas in the same order.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -20,6 +22,23 @@ namespace csg::eval {
 struct Inputs {
   double t = 0;
   std::span<const double> params;  // covers Tape::num_params (checked by the caller)
+};
+
+// What one boxes8 call proved about the tape's choices, box by box: for each
+// min, max and select (by tape position), bit l of pass p's `first` byte is
+// set where box 8p + l takes its first possible operand (min, max: operand
+// 0; select: operand 1) and of `second` where it takes the other (operand 1;
+// operand 2); the float-box rules of Vm::choices. The boxes are kept so that
+// a later specialization can find its region among them.
+struct LaneChoices {
+  struct Box {
+    ia::Interval<float> x, y, z;
+  };
+  const Tape* tape = nullptr;  // the tape recorded; null: nothing
+  std::vector<Box> boxes;
+  std::vector<std::array<std::uint8_t, 2>> bits;  // first, second: [pass * tape->instrs.size() + position]
+  // Box e's choices, one per instruction of `tape` (kBoth where undecided).
+  void of_box(std::size_t e, std::span<std::uint8_t> out) const;
 };
 
 struct Lanes8Scratch;  // vm_boxes8.cpp: Interval8f slots
@@ -43,8 +62,9 @@ class Vm {
   // One pass over the tape computes both boxes.
   void choices(const Tape& tape, const render::Region& region, const Inputs& in, std::span<std::uint8_t> choices);
   // Root 0 over each box, 8 boxes per pass in Interval8f lanes; bit-equal to
-  // boxes<float> lane by lane.
-  void boxes8(const Tape& tape, render::BoxBatch<float> b, std::span<ia::Interval<float>> out, const Inputs& in);
+  // boxes<float> lane by lane. With `record`, also each box's choices.
+  void boxes8(const Tape& tape, render::BoxBatch<float> b, std::span<ia::Interval<float>> out, const Inputs& in,
+              LaneChoices* record = nullptr);
   // Root 0 and its forward-mode derivatives at each point.
   template <class T>
   void gradients(const Tape& tape, render::PointBatch<T> p, std::span<render::FieldGradient<T>> out,

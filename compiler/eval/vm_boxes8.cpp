@@ -115,10 +115,62 @@ ia::Interval8f short_pass(const Instr& in, std::size_t count, ia::Interval8f x, 
   }
   return ia::Interval8f::load(l, h);
 }
+
+// The lanes of m as bits (lane l: bit l).
+std::uint8_t lane_bits(ia::lanes::M8 m) {
+  unsigned bits = 0;
+  for (int l = 0; l < kLanes; ++l) bits |= static_cast<unsigned>(ia::lanes::lane(m, l)) << l;
+  return static_cast<std::uint8_t>(bits);
+}
+
+// Which lanes a min, max or select takes its first or second possible
+// operand in (vm_boxes.cpp's min_choice, max_choice, select_choice, lane by
+// lane): read before the result is written, which may share an operand's slot.
+void record_choice(const Instr& in, const ia::Interval8f& a, const ia::Interval8f& b, const ia::Tri8& p,
+                   std::uint8_t& first, std::uint8_t& second) {
+  using namespace ia::lanes;
+  if (in.op == ir::Op::Select) {
+    first = lane_bits(p.t);
+    second = lane_bits(p.f);
+    return;
+  }
+  const M8 defined = le(a.lo, a.hi) & le(b.lo, b.hi);  // false for empty and NaN bounds
+  if (in.op == ir::Op::Min) {
+    first = lane_bits(defined & le(a.hi, b.lo));
+    second = lane_bits(defined & lt(b.hi, a.lo));
+  } else {
+    first = lane_bits(defined & le(b.hi, a.lo));
+    second = lane_bits(defined & lt(a.hi, b.lo));
+  }
+}
+
+bool is_choice(ir::Op op) { return op == ir::Op::Min || op == ir::Op::Max || op == ir::Op::Select; }
+
+// One pass of up to 8 boxes over the tape; with kRecord, the choices into
+// bits (a pair per instruction).
+template <bool kRecord>
+void run_pass(const Tape& tape, ia::Interval8f* v, ia::Tri8* bv, const BoxLeaves8& leaf, std::size_t count,
+              std::array<std::uint8_t, 2>* bits) {
+  using I8 = ia::Interval8f;
+  const bool full = count == static_cast<std::size_t>(kLanes);
+  const std::size_t n = tape.instrs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Instr& in = tape.instrs[i];
+    if constexpr (kRecord) {
+      if (is_choice(in.op)) record_choice(in, v[in.a], v[in.b], bv[in.a], bits[i][0], bits[i][1]);
+    }
+    I8 r = I8::empty();
+    ia::Tri8 rb = leaf.no;
+    if (!full && lane_by_lane(in.op)) r = short_pass(in, count, v[in.a], v[in.b]);
+    else ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
+    v[in.out] = r;
+    bv[in.out] = rb;
+  }
+}
 }  // namespace
 
 void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Interval<float>> out,
-                const Inputs& inputs) {
+                const Inputs& inputs, LaneChoices* record) {
   using I8 = ia::Interval8f;
   if (!lanes8_) lanes8_.reset(new Lanes8Scratch);
   const std::size_t slots = std::max<std::size_t>(tape.num_slots, 1);
@@ -128,23 +180,43 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   ia::Tri8* bv = lanes8_->tri.data();
   const I8 t = I8::broadcast(enclose<float>(inputs.t, inputs.t));
   const ia::Tri8 yes = tri_const(true), no = tri_const(false);
-  const std::size_t n = out.size();
+  const std::size_t n = out.size(), length = tape.instrs.size();
+  if (record) {
+    const std::size_t passes = (n + kLanes - 1) / kLanes;
+    record->tape = &tape;
+    record->boxes.resize(n);
+    for (std::size_t e = 0; e < n; ++e) record->boxes[e] = {bb.x[e], bb.y[e], bb.z[e]};
+    record->bits.assign(passes * length, {});
+  }
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
     const I8 x = gather(bb.x, start, count), y = gather(bb.y, start, count), z = gather(bb.z, start, count);
     const BoxLeaves8 leaf{x, y, z, t, inputs.params, yes, no};
-    const bool full = count == static_cast<std::size_t>(kLanes);
-    for (const Instr& in : tape.instrs) {
-      I8 r = I8::empty();
-      ia::Tri8 rb = no;
-      if (!full && lane_by_lane(in.op)) r = short_pass(in, count, v[in.a], v[in.b]);
-      else ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
-      v[in.out] = r;
-      bv[in.out] = rb;
+    if (record) {
+      const std::size_t at = start / kLanes * length;
+      run_pass<true>(tape, v, bv, leaf, count, record->bits.data() + at);
+    } else {
+      run_pass<false>(tape, v, bv, leaf, count, nullptr);
     }
     float lo[kLanes], hi[kLanes];
     v[tape.results[0]].store(lo, hi);
     for (std::size_t l = 0; l < count; ++l) out[start + l] = {lo[l], hi[l]};
+  }
+}
+
+void LaneChoices::of_box(std::size_t e, std::span<std::uint8_t> out) const {
+  CSG_CHECK(tape && e < boxes.size() && out.size() == tape->instrs.size(), "no recorded box to read choices from");
+  const std::size_t length = tape->instrs.size(), at = e / kLanes * length;
+  const unsigned bit = 1u << (e % kLanes);
+  for (std::size_t i = 0; i < length; ++i) {
+    const ir::Op op = tape->instrs[i].op;
+    std::uint8_t c = kBoth;
+    if (is_choice(op)) {
+      const bool select = op == ir::Op::Select;
+      if (bits[at + i][0] & bit) c = select ? kOperand1 : kOperand0;
+      else if (bits[at + i][1] & bit) c = select ? kOperand2 : kOperand1;
+    }
+    out[i] = c;
   }
 }
 

@@ -151,6 +151,64 @@ TEST(Specialize, ADeepUnionCostsOneSphereOverASmallBox) {
   }
 }
 
+// Float boxes of `n` sub-boxes of b, evaluated in one batch by `f` (which
+// records their choices), and each box as a double Box.
+std::vector<Box> evaluate_sub_boxes(TapeField& f, const Box& b, int n, std::mt19937_64& rng) {
+  std::vector<ia::Interval<float>> x, y, z, out(static_cast<std::size_t>(n));
+  std::vector<Box> boxes;
+  for (int k = 0; k < n; ++k) {
+    const Box s = test::sub_box(b, rng);
+    x.push_back(enclose<float>(s.lo[0], s.hi[0]));
+    y.push_back(enclose<float>(s.lo[1], s.hi[1]));
+    z.push_back(enclose<float>(s.lo[2], s.hi[2]));
+    boxes.push_back({{x.back().lo, y.back().lo, z.back().lo}, {x.back().hi, y.back().hi, z.back().hi}});
+  }
+  f.boxes(render::BoxBatch<float>{x, y, z}, out);
+  return boxes;
+}
+
+TEST_P(SpecializePaper, FromTheBoxPassEqualsTheFullField) {
+  // A specialization over a box the field's last float batch evaluated takes
+  // its choices from that batch (scenes whose float boxes decide alone) and
+  // equals the full field there as the box pass's does.
+  const test::Compiled c = test::compile_paper(GetParam());
+  ASSERT_NE(c.fn, nullptr);
+  auto full = tape_field(c.module(), *c.fn, 0.25);
+  std::mt19937_64 rng(41);
+  int failures = 0;
+  for (int i = 0; i < 20 && failures == 0; ++i) {
+    const Box b = test::random_box(*c.fn, rng);
+    auto spec = full->specialized(region_of(b));
+    const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 10, rng);  // two passes of lanes
+    for (const Box& sb : boxes) failures += check_region(*full, *spec->specialized(region_of(sb)), sb, rng, "lanes");
+    EXPECT_EQ(spec->specializations_from_boxes(), full->scene().float_box_decides ? boxes.size() : 0u);
+  }
+}
+
+TEST(Specialize, FromTheBoxPassOnlyForTheBoxesItEvaluated) {
+  const ir::Module m = spheres(100);
+  auto full = tape_field(m, m.scenes[0]);
+  ASSERT_TRUE(full->scene().float_box_decides);
+  EXPECT_EQ(full->specializations_from_boxes(), 0u);
+  const Box b{{3.5, -0.3, -0.3}, {8.5, 0.3, 0.3}};
+  auto spec = full->specialized(region_of(b));
+  std::mt19937_64 rng(7);
+  const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 9, rng);
+  for (const Box& sb : boxes) {
+    auto deeper = spec->specialized(region_of(sb));
+    EXPECT_LE(deeper->tape_length(), spec->tape_length());
+    EXPECT_EQ(check_region(*full, *deeper, sb, rng, "sub-box"), 0);
+  }
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
+  spec->specialized(region_of(b));  // not among the batch: a box pass of its own
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
+  // New inputs drop the batch.
+  const std::vector<Box> again = evaluate_sub_boxes(*spec, b, 1, rng);
+  spec->set_inputs(0.5, {});
+  spec->specialized(region_of(again[0]));
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
+}
+
 TEST(Specialize, EmptyAndNaNEnclosuresDecideNothing) {
   // max(sqrt(x), y): over x < 0 sqrt's enclosure is empty and every point is
   // NaN; y > every bound of the empty set must not make it "y".
