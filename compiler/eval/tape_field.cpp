@@ -15,7 +15,7 @@ namespace {
 struct ThreadScratch {
   Vm vm;
   TapeScratch tape;
-  std::vector<std::uint8_t> choices, field_choices;
+  std::vector<std::uint8_t> choices;
 };
 ThreadScratch& scratch() {
   thread_local ThreadScratch s;
@@ -63,11 +63,8 @@ bool TapeField::recorded_choices(const render::Region& region, std::vector<std::
     if (!same(b.x, x) || !same(b.y, y) || !same(b.z, z)) continue;
     // The field tape's choices, at their positions in the all tape; the
     // all tape's other choices (material and surface only) stay undecided.
-    std::vector<std::uint8_t>& field = scratch().field_choices;
-    field.resize(scene_->field.instrs.size());
-    lanes_.of_box(e, field);
     choices.assign(scene_->all.instrs.size(), kBoth);
-    for (std::size_t i = 0; i < field.size(); ++i) choices[scene_->field_in_all[i]] = field[i];
+    lanes_.of_box(e, scene_->field_in_all, choices);
     return true;
   }
   return false;

@@ -25,20 +25,21 @@ struct Inputs {
 };
 
 // What one boxes8 call proved about the tape's choices, box by box: for each
-// min, max and select (by tape position), bit l of pass p's `first` byte is
-// set where box 8p + l takes its first possible operand (min, max: operand
-// 0; select: operand 1) and of `second` where it takes the other (operand 1;
-// operand 2); the float-box rules of Vm::choices. The boxes are kept so that
-// a later specialization can find its region among them.
+// min, max and select (by tape position), the Choice of box 8p + l (the
+// float-box rules of Vm::choices) as two bit planes, bit l of pass p's
+// planes: plane 0 holds the Choice's bit 0, plane 1 its bit 1 (both clear:
+// kBoth; every other instruction stays kBoth). The boxes are kept so that a
+// later specialization can find its region among them.
 struct LaneChoices {
   struct Box {
     ia::Interval<float> x, y, z;
   };
   const Tape* tape = nullptr;  // the tape recorded; null: nothing
   std::vector<Box> boxes;
-  std::vector<std::array<std::uint8_t, 2>> bits;  // first, second: [pass * tape->instrs.size() + position]
-  // Box e's choices, one per instruction of `tape` (kBoth where undecided).
-  void of_box(std::size_t e, std::span<std::uint8_t> out) const;
+  std::vector<std::array<std::uint8_t, 2>> planes;  // [pass * tape->instrs.size() + position]
+  // Box e's choices: out[at[i]] for instruction i of `tape` (at: one position
+  // per instruction; out: sized by the caller, only those positions written).
+  void of_box(std::size_t e, std::span<const std::uint32_t> at, std::span<std::uint8_t> out) const;
 };
 
 struct Lanes8Scratch;  // vm_boxes8.cpp: Interval8f slots

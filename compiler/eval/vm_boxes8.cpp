@@ -123,41 +123,40 @@ std::uint8_t lane_bits(ia::lanes::M8 m) {
   return static_cast<std::uint8_t>(bits);
 }
 
-// Which lanes a min, max or select takes its first or second possible
-// operand in (vm_boxes.cpp's min_choice, max_choice, select_choice, lane by
-// lane): read before the result is written, which may share an operand's slot.
+// The lanes where a min, max or select takes each side (vm_boxes.cpp's
+// min_choice, max_choice, select_choice, lane by lane) as LaneChoices' bit
+// planes: read before the result is written, which may share an operand's
+// slot.
 void record_choice(const Instr& in, const ia::Interval8f& a, const ia::Interval8f& b, const ia::Tri8& p,
-                   std::uint8_t& first, std::uint8_t& second) {
+                   std::array<std::uint8_t, 2>& planes) {
   using namespace ia::lanes;
-  if (in.op == ir::Op::Select) {
-    first = lane_bits(p.t);
-    second = lane_bits(p.f);
+  static_assert(kOperand0 == 1 && kOperand1 == 2 && kOperand2 == 3, "the planes are a Choice's two bits");
+  if (in.op == ir::Op::Select) {  // true: operand 1 (plane 1), false: operand 2 (both)
+    const std::uint8_t t = lane_bits(p.t), f = lane_bits(p.f);
+    planes = {f, static_cast<std::uint8_t>(t | f)};
     return;
   }
   const M8 defined = le(a.lo, a.hi) & le(b.lo, b.hi);  // false for empty and NaN bounds
-  if (in.op == ir::Op::Min) {
-    first = lane_bits(defined & le(a.hi, b.lo));
-    second = lane_bits(defined & lt(b.hi, a.lo));
-  } else {
-    first = lane_bits(defined & le(b.hi, a.lo));
-    second = lane_bits(defined & lt(a.hi, b.lo));
-  }
+  const bool min = in.op == ir::Op::Min;
+  const M8 first = defined & (min ? le(a.hi, b.lo) : le(b.hi, a.lo));
+  const M8 second = defined & (min ? lt(b.hi, a.lo) : lt(a.hi, b.lo));
+  planes = {lane_bits(first), lane_bits(second)};  // operand 0: plane 0, operand 1: plane 1
 }
 
 bool is_choice(ir::Op op) { return op == ir::Op::Min || op == ir::Op::Max || op == ir::Op::Select; }
 
 // One pass of up to 8 boxes over the tape; with kRecord, the choices into
-// bits (a pair per instruction).
+// planes (a pair per instruction).
 template <bool kRecord>
 void run_pass(const Tape& tape, ia::Interval8f* v, ia::Tri8* bv, const BoxLeaves8& leaf, std::size_t count,
-              std::array<std::uint8_t, 2>* bits) {
+              std::array<std::uint8_t, 2>* planes) {
   using I8 = ia::Interval8f;
   const bool full = count == static_cast<std::size_t>(kLanes);
   const std::size_t n = tape.instrs.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Instr& in = tape.instrs[i];
     if constexpr (kRecord) {
-      if (is_choice(in.op)) record_choice(in, v[in.a], v[in.b], bv[in.a], bits[i][0], bits[i][1]);
+      if (is_choice(in.op)) record_choice(in, v[in.a], v[in.b], bv[in.a], planes[i]);
     }
     I8 r = I8::empty();
     ia::Tri8 rb = leaf.no;
@@ -186,7 +185,7 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
     record->tape = &tape;
     record->boxes.resize(n);
     for (std::size_t e = 0; e < n; ++e) record->boxes[e] = {bb.x[e], bb.y[e], bb.z[e]};
-    record->bits.assign(passes * length, {});
+    record->planes.assign(passes * length, {});
   }
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
@@ -194,7 +193,7 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
     const BoxLeaves8 leaf{x, y, z, t, inputs.params, yes, no};
     if (record) {
       const std::size_t at = start / kLanes * length;
-      run_pass<true>(tape, v, bv, leaf, count, record->bits.data() + at);
+      run_pass<true>(tape, v, bv, leaf, count, record->planes.data() + at);
     } else {
       run_pass<false>(tape, v, bv, leaf, count, nullptr);
     }
@@ -204,20 +203,13 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   }
 }
 
-void LaneChoices::of_box(std::size_t e, std::span<std::uint8_t> out) const {
-  CSG_CHECK(tape && e < boxes.size() && out.size() == tape->instrs.size(), "no recorded box to read choices from");
-  const std::size_t length = tape->instrs.size(), at = e / kLanes * length;
-  const unsigned bit = 1u << (e % kLanes);
-  for (std::size_t i = 0; i < length; ++i) {
-    const ir::Op op = tape->instrs[i].op;
-    std::uint8_t c = kBoth;
-    if (is_choice(op)) {
-      const bool select = op == ir::Op::Select;
-      if (bits[at + i][0] & bit) c = select ? kOperand1 : kOperand0;
-      else if (bits[at + i][1] & bit) c = select ? kOperand2 : kOperand1;
-    }
-    out[i] = c;
-  }
+void LaneChoices::of_box(std::size_t e, std::span<const std::uint32_t> at, std::span<std::uint8_t> out) const {
+  const std::size_t length = tape ? tape->instrs.size() : 0;
+  CSG_CHECK(tape && e < boxes.size() && at.size() == length, "no recorded box to read choices from");
+  const std::array<std::uint8_t, 2>* p = planes.data() + e / kLanes * length;
+  const unsigned lane = e % kLanes;
+  for (std::size_t i = 0; i < length; ++i)
+    out[at[i]] = static_cast<std::uint8_t>(((p[i][0] >> lane) & 1u) | (((p[i][1] >> lane) & 1u) << 1));
 }
 
 bool vm_uses_avx2() { return CSG_IA_SIMD_AVX2 != 0; }
