@@ -21,7 +21,6 @@ Instr make_instr(const ir::Instr& in) {
   r.imm = in.imm;
   r.lo = in.inexact() ? in.lo : in.imm;
   r.hi = in.inexact() ? in.hi : in.imm;
-  r.fimm = static_cast<float>(in.imm);
   // The interpreter's float enclosure of a constant (interpreter.cpp, enclose).
   const auto f = ia::Interval<float>::of(ia::float_down(r.lo), ia::float_up(r.hi));
   r.flo = f.lo;
@@ -80,7 +79,8 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
   out.num_results = roots.size();
   for (std::size_t i = n; i-- > 0;) {
     if (choices[i] != kBoth || s.slot[i] == kNone) continue;  // replaced by its operand, or unused
-    Instr in = tape.instrs[i];
+    s.position[i] = static_cast<std::uint32_t>(s.reversed.size());  // counted from the end
+    Instr& in = s.reversed.emplace_back(tape.instrs[i]);  // one copy, edited in place
     in.out = s.slot[i];
     // Above its definition the value is gone: its slot is free there, and
     // may be an operand's (every VM reads operands before writing).
@@ -94,8 +94,6 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
       args[k] = p;
     }
     if (in.op == ir::Op::Param) out.num_params = std::max(out.num_params, static_cast<std::size_t>(in.iimm) + 1);
-    s.position[i] = static_cast<std::uint32_t>(s.reversed.size());  // counted from the end
-    s.reversed.push_back(in);
     s.reversed_args.push_back(args);
   }
   // Forward order, operand and root positions renumbered to the new tape.

@@ -13,16 +13,18 @@
 
 namespace csg::eval {
 
+// 64 bytes, one cache line: specialization copies the kept ones.
 struct Instr {
   ir::Op op;
   std::uint8_t arity = 0;        // ir::op_info(op).arity, at hand for the tape sweeps
   std::uint32_t out = 0;         // slot written
   std::uint32_t a = 0, b = 0, c = 0;  // operand slots (arity of them)
+  float flo = 0, fhi = 0;        // Const: the double enclosure rounded outward to float
   std::int64_t iimm = 0;         // Pown exponent, Param index, BConst value
   double imm = 0;                // Const: the double value
   double lo = 0, hi = 0;         // Const: the double enclosure of the real value
-  float fimm = 0, flo = 0, fhi = 0;  // Const: the same, rounded to float (the enclosure outward)
 };
+static_assert(sizeof(Instr) <= 64, "an Instr fits a cache line");
 
 struct Tape {
   std::vector<Instr> instrs;
