@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 #include "compiler/ir/liveness.hpp"
@@ -153,7 +154,19 @@ constexpr std::size_t kFieldRoot[] = {kAllField};
 constexpr std::size_t kAllRoots[] = {kAllField, kAllMaterial, kAllSurface};
 
 // The field's part of an all tape (from the all tape already pruned: shorter).
+// Where the all tape's other roots are the field's value or leaves (a .vm
+// model's constant material and surface = field), the all tape itself, at a
+// leaf or two more per pass, for a copy instead of a sweep.
 Tape field_tape(const Tape& all, TapeScratch& scratch, std::vector<std::uint32_t>& field_in_all) {
+  const auto free_root = [&](std::size_t r) {
+    const std::uint32_t p = all.result_pos[r];
+    return p == all.result_pos[kAllField] || all.instrs[p].arity == 0;
+  };
+  if (free_root(kAllMaterial) && free_root(kAllSurface)) {
+    field_in_all.resize(all.instrs.size());
+    std::iota(field_in_all.begin(), field_in_all.end(), 0u);
+    return all;
+  }
   scratch.undecided.assign(all.instrs.size(), kBoth);  // specialize_tape's sweeps leave it alone
   return specialize_tape(all, scratch.undecided, kFieldRoot, scratch, &field_in_all);
 }

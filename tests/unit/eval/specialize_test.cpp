@@ -280,8 +280,10 @@ TEST(Specialize, AChosenOperandReadAgainLaterKeepsItsValue) {
   auto full = tape_field(m, m.scenes[0]);
   const Box box{{0, -1, 0}, {1, 1, 0.5}};
   auto spec = full->specialized(region_of(box));
-  EXPECT_EQ(full->tape_length(), 13u);
-  EXPECT_EQ(spec->tape_length(), 5u);  // x, 3, a, m1 * a as a * a, the sum
+  // The field tape is the all tape here (constant material, surface =
+  // field): one instruction more, the material's 0.
+  EXPECT_EQ(full->tape_length(), 14u);
+  EXPECT_EQ(spec->tape_length(), 6u);  // x, 3, a, m1 * a as a * a, the sum, the material
   std::mt19937_64 rng(11);
   EXPECT_EQ(check_region(*full, *spec, box, rng, "aliases"), 0);
 }
