@@ -47,14 +47,7 @@ void run_block(const Tape& tape, T* slots, const T* x, const T* y, const T* z, T
     ir::visit_op(in.op, [&](auto op) {
       FixedInstr<op.value> fixed;
       static_cast<Instr&>(fixed) = in;
-      // Each lane reads its operands before writing: out may share a slot
-      // with an operand, lane for lane, so no lane depends on another
-      // (ivdep: the loop vectorizes without a run-time overlap check).
-#if defined(__clang__)
-#pragma clang loop vectorize(assume_safety)
-#elif defined(__GNUC__)
-#pragma GCC ivdep
-#endif
+      // Each lane reads its operands before writing: out may share a slot with an operand.
       for (std::size_t l = 0; l < W; ++l) {
         T v = T(0);
         bool truth = false;
