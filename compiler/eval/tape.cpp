@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 #include <utility>
 
 #include "compiler/ir/liveness.hpp"
@@ -153,22 +152,19 @@ namespace {
 constexpr std::size_t kFieldRoot[] = {kAllField};
 constexpr std::size_t kAllRoots[] = {kAllField, kAllMaterial, kAllSurface};
 
-// The field's part of an all tape (from the all tape already pruned: shorter).
-// Where the all tape's other roots are the field's value or leaves (a .vm
-// model's constant material and surface = field), the all tape itself, at a
-// leaf or two more per pass, for a copy instead of a sweep.
-Tape field_tape(const Tape& all, TapeScratch& scratch, std::vector<std::uint32_t>& field_in_all) {
+// The field's tape of scene.all (from the all tape already pruned: shorter),
+// or the all tape itself where its other roots are the field's value or
+// leaves: no second sweep per specialization.
+void cut_field(Scene& scene, TapeScratch& scratch) {
+  const Tape& all = scene.all;
   const auto free_root = [&](std::size_t r) {
     const std::uint32_t p = all.result_pos[r];
     return p == all.result_pos[kAllField] || all.instrs[p].arity == 0;
   };
-  if (free_root(kAllMaterial) && free_root(kAllSurface)) {
-    field_in_all.resize(all.instrs.size());
-    std::iota(field_in_all.begin(), field_in_all.end(), 0u);
-    return all;
-  }
+  scene.field_is_all = free_root(kAllMaterial) && free_root(kAllSurface);
+  if (scene.field_is_all) return;
   scratch.undecided.assign(all.instrs.size(), kBoth);  // specialize_tape's sweeps leave it alone
-  return specialize_tape(all, scratch.undecided, kFieldRoot, scratch, &field_in_all);
+  scene.own_field = specialize_tape(all, scratch.undecided, kFieldRoot, scratch, &scene.field_in_all);
 }
 
 // Scene::float_box_decides for one op: the double point value is the real
@@ -202,7 +198,7 @@ std::shared_ptr<const Scene> make_scene(ir::Function fn) {
   auto s = std::make_shared<Scene>();
   const ir::ValueId roots[] = {fn.field, fn.material, fn.surface};
   s->all = build_tape(fn, roots, scratch);
-  s->field = field_tape(s->all, scratch, s->field_in_all);
+  cut_field(*s, scratch);
   s->num_params = s->all.num_params;
   s->float_box_decides = std::all_of(s->all.instrs.begin(), s->all.instrs.end(),
                                      [](const Instr& in) { return float_box_decides(in.op); });
@@ -219,7 +215,7 @@ std::shared_ptr<const Scene> specialize_scene(const Scene& scene, std::span<cons
   if (std::none_of(choices.begin(), choices.end(), [](std::uint8_t c) { return c != kBoth; })) return nullptr;
   auto s = std::make_shared<Scene>();
   s->all = specialize_tape(scene.all, choices, kAllRoots, scratch);
-  s->field = field_tape(s->all, scratch, s->field_in_all);
+  cut_field(*s, scratch);
   s->colour = scene.colour;  // evaluated only at hits: kept whole
   s->num_params = std::max(s->all.num_params, s->colour.num_params);
   s->float_box_decides = scene.float_box_decides;  // its ops are some of the parent's

@@ -71,11 +71,17 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
 // A scene ready to evaluate: the tapes built from its function. Immutable
 // and shared between the Fields that use it.
 struct Scene {
-  Tape field;  // roots: field
+  // The tape of root field: `all` itself where all's other roots are the
+  // field's value or leaves (a .vm model's constant material and surface =
+  // field: a leaf or two more per pass, no tape of its own), else own_field.
+  const Tape& field() const { return field_is_all ? all : own_field; }
   Tape all;    // roots: field, material, surface
   Tape colour;  // roots: the colour result's r, g, b, specular (no results without one)
   std::size_t num_params = 0;
-  std::vector<std::uint32_t> field_in_all;  // per field instruction, its position in `all`
+  bool field_is_all = false;
+  Tape own_field;  // roots: field (empty where field_is_all)
+  // Per instruction of field(), its position in `all` (empty where field_is_all: the same).
+  std::vector<std::uint32_t> field_in_all;
   // Whether every op of `all` is exact or correctly rounded in double and
   // float points (point_ops.hpp) and enclosed by its float interval op, so
   // that a float box's enclosures hold the double point values too, and a

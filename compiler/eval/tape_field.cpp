@@ -53,7 +53,7 @@ void TapeField::set_inputs(double t, std::span<const double> params) {
 }
 
 bool TapeField::recorded_choices(const render::Region& region, std::vector<std::uint8_t>& choices) const {
-  if (!scene_->float_box_decides || lanes_.tape != &scene_->field) return false;
+  if (!scene_->float_box_decides || lanes_.tape != &scene_->field()) return false;
   const ia::Interval<float> x = enclose<float>(region.lo[0], region.hi[0]),
                             y = enclose<float>(region.lo[1], region.hi[1]),
                             z = enclose<float>(region.lo[2], region.hi[2]);
@@ -64,7 +64,7 @@ bool TapeField::recorded_choices(const render::Region& region, std::vector<std::
     // The field tape's choices, at their positions in the all tape; the
     // all tape's other choices (material and surface only) stay undecided.
     choices.assign(scene_->all.instrs.size(), kBoth);
-    lanes_.of_box(e, scene_->field_in_all, choices);
+    lanes_.of_box(e, scene_->field_in_all, choices);  // empty field_in_all: the same positions
     return true;
   }
   return false;
@@ -93,28 +93,28 @@ std::unique_ptr<render::Field> TapeField::specialize(const render::Region& regio
 
 void TapeField::points(render::PointBatch<double> p, std::span<double> out) {
   check_sizes(p, out.size());
-  vm().points(scene_->field, 0, p, out, inputs());
+  vm().points(scene_->field(), 0, p, out, inputs());
 }
 void TapeField::points(render::PointBatch<float> p, std::span<float> out) {
   check_sizes(p, out.size());
-  vm().points(scene_->field, 0, p, out, inputs());
+  vm().points(scene_->field(), 0, p, out, inputs());
 }
 void TapeField::boxes(render::BoxBatch<double> b, std::span<ia::Interval<double>> out) {
   check_sizes(b, out.size());
-  vm().boxes(scene_->field, b, out, inputs());
+  vm().boxes(scene_->field(), b, out, inputs());
 }
 void TapeField::boxes(render::BoxBatch<float> b, std::span<ia::Interval<float>> out) {
   check_sizes(b, out.size());
   const bool record = records_ && scene_->float_box_decides;
-  vm().boxes8(scene_->field, b, out, inputs(), record ? &lanes_ : nullptr);
+  vm().boxes8(scene_->field(), b, out, inputs(), record ? &lanes_ : nullptr);
 }
 void TapeField::gradients(render::PointBatch<double> p, std::span<render::FieldGradient<double>> out) {
   check_sizes(p, out.size());
-  vm().gradients(scene_->field, p, out, inputs());
+  vm().gradients(scene_->field(), p, out, inputs());
 }
 void TapeField::gradients(render::PointBatch<float> p, std::span<render::FieldGradient<float>> out) {
   check_sizes(p, out.size());
-  vm().gradients(scene_->field, p, out, inputs());
+  vm().gradients(scene_->field(), p, out, inputs());
 }
 void TapeField::surface_points(render::PointBatch<double> p, std::span<double> out) {
   check_sizes(p, out.size());

@@ -40,7 +40,7 @@ class TapeField final : public render::Field {
   std::unique_ptr<TapeField> specialized(const render::Region& region) const;
   const Scene& scene() const { return *scene_; }
   // Instructions on the field's tape: what a box or point costs.
-  std::size_t tape_length() const { return scene_->field.instrs.size(); }
+  std::size_t tape_length() const { return scene_->field().instrs.size(); }
   // How many of this field's specializations took their choices from its
   // last float box batch (no box pass of their own).
   std::size_t specializations_from_boxes() const { return from_boxes_; }

@@ -38,7 +38,8 @@ struct LaneChoices {
   std::vector<Box> boxes;
   std::vector<std::array<std::uint8_t, 2>> planes;  // [pass * tape->instrs.size() + position]
   // Box e's choices: out[at[i]] for instruction i of `tape` (at: one position
-  // per instruction; out: sized by the caller, only those positions written).
+  // per instruction, or empty for out[i]; out: sized by the caller, only
+  // those positions written).
   void of_box(std::size_t e, std::span<const std::uint32_t> at, std::span<std::uint8_t> out) const;
 };
 

@@ -205,11 +205,18 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
 
 void LaneChoices::of_box(std::size_t e, std::span<const std::uint32_t> at, std::span<std::uint8_t> out) const {
   const std::size_t length = tape ? tape->instrs.size() : 0;
-  CSG_CHECK(tape && e < boxes.size() && at.size() == length, "no recorded box to read choices from");
+  CSG_CHECK(tape && e < boxes.size() && (at.empty() || at.size() == length) && out.size() >= length,
+            "no recorded box to read choices from");
   const std::array<std::uint8_t, 2>* p = planes.data() + e / kLanes * length;
   const unsigned lane = e % kLanes;
-  for (std::size_t i = 0; i < length; ++i)
-    out[at[i]] = static_cast<std::uint8_t>(((p[i][0] >> lane) & 1u) | (((p[i][1] >> lane) & 1u) << 1));
+  const auto choice = [&](std::size_t i) {
+    return static_cast<std::uint8_t>(((p[i][0] >> lane) & 1u) | (((p[i][1] >> lane) & 1u) << 1));
+  };
+  if (at.empty()) {
+    for (std::size_t i = 0; i < length; ++i) out[i] = choice(i);
+  } else {
+    for (std::size_t i = 0; i < length; ++i) out[at[i]] = choice(i);
+  }
 }
 
 bool vm_uses_avx2() { return CSG_IA_SIMD_AVX2 != 0; }

@@ -122,7 +122,7 @@ void compare(const ir::Module& m, const ir::Function& fn, const std::string& wha
   field->gradients({xs, ys, zs}, ogd);
   field->gradients({xf, yf, zf}, ogf);
   Vm vm;
-  vm.boxes<float>(field->scene().field, {fx, fy, fz}, obf1, {t, params});
+  vm.boxes<float>(field->scene().field(), {fx, fy, fz}, obf1, {t, params});
   const auto tf = ia::Interval<float>::of(ia::float_down(t), ia::float_up(t));
   for (std::size_t i = 0; i < n; ++i) {
     SCOPED_TRACE(i);

@@ -64,7 +64,7 @@ TEST_P(PaperScene, VmEqualsTheInterpreter) {
   field->boxes({fx, fy, fz}, obf);
   field->gradients({xs, ys, zs}, og);
   Vm vm;
-  vm.boxes<float>(field->scene().field, {fx, fy, fz}, obf1, {t, params});
+  vm.boxes<float>(field->scene().field(), {fx, fy, fz}, obf1, {t, params});
   const auto tf = enclose<float>(t, t);
   int failures = 0;
   for (std::size_t i = 0; i < n && failures < 5; ++i) {
