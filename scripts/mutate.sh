@@ -59,6 +59,12 @@ fault bisection_depth_off_by_one runtime/render/gl/glsl/render_ray.glsl \
   'float q = float(k) * exp2(-float(depth));' \
   'float q = float(k) * exp2(-float(depth + 1));' \
   "conformance_test" "-R ^Backends/(Extremes|Analytic)\\..*/glsl"
+# A wrong side recorded in the 8-lane box pass: min's operand 0 taken where
+# the operands merely overlap, which a specialization from the batch trusts.
+fault lane_choice_min_overlap compiler/eval/vm_boxes8.cpp \
+  'const M8 first = defined & (min ? le(a.hi, b.lo) : le(b.hi, a.lo));' \
+  'const M8 first = defined & (min ? le(b.lo, a.hi) : le(b.hi, a.lo));' \
+  "csg_eval_tests" "-L ^eval$"
 
 usage() { sed -n '2,/^set /p' "$0" | sed -n 's/^# \{0,1\}//p'; }
 baseline=1

@@ -2,7 +2,8 @@
 // specialized field equals the full one exactly at points inside (double and
 // float points, surface values, materials, gradients), and its enclosures
 // over the box and sub-boxes are inside the full field's and still hold the
-// point values. A deep union specialized over a small box costs one sphere.
+// point values, also where the choices come from a float box batch the
+// field evaluated. A deep union specialized over a small box costs one sphere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +75,22 @@ int check_region(TapeField& full, TapeField& spec, const Box& b, std::mt19937_64
   return failures;
 }
 
+// Float boxes of `n` sub-boxes of b, evaluated in one batch by `f` (which
+// records their choices), and each box as a double Box.
+std::vector<Box> evaluate_sub_boxes(TapeField& f, const Box& b, int n, std::mt19937_64& rng) {
+  std::vector<ia::Interval<float>> x, y, z, out(static_cast<std::size_t>(n));
+  std::vector<Box> boxes;
+  for (int k = 0; k < n; ++k) {
+    const Box s = test::sub_box(b, rng);
+    x.push_back(enclose<float>(s.lo[0], s.hi[0]));
+    y.push_back(enclose<float>(s.lo[1], s.hi[1]));
+    z.push_back(enclose<float>(s.lo[2], s.hi[2]));
+    boxes.push_back({{x.back().lo, y.back().lo, z.back().lo}, {x.back().hi, y.back().hi, z.back().hi}});
+  }
+  f.boxes(render::BoxBatch<float>{x, y, z}, out);
+  return boxes;
+}
+
 class SpecializePaper : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
@@ -92,6 +109,13 @@ TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
     auto deeper = spec->specialized(region_of(sb));
     EXPECT_LE(deeper->tape_length(), spec->tape_length());
     failures += check_region(*full, *deeper, sb, rng, "twice");
+    if (i >= 20) continue;
+    // From the box pass: sub-boxes the specialization evaluated in one batch
+    // (two passes of lanes), each specialized from it, which takes the
+    // batch's choices where the scene's float boxes decide alone.
+    const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 10, rng);
+    for (const Box& lb : boxes) failures += check_region(*full, *spec->specialized(region_of(lb)), lb, rng, "lanes");
+    EXPECT_EQ(spec->specializations_from_boxes(), full->scene().float_box_decides ? boxes.size() : 0u);
   }
 }
 
@@ -148,40 +172,6 @@ TEST(Specialize, ADeepUnionCostsOneSphereOverASmallBox) {
     auto spec = full->specialized(region_of(b));
     EXPECT_LE(spec->tape_length(), sphere + 1) << k;  // + the material constant
     EXPECT_EQ(check_region(*full, *spec, b, rng, "sphere " + std::to_string(k)), 0);
-  }
-}
-
-// Float boxes of `n` sub-boxes of b, evaluated in one batch by `f` (which
-// records their choices), and each box as a double Box.
-std::vector<Box> evaluate_sub_boxes(TapeField& f, const Box& b, int n, std::mt19937_64& rng) {
-  std::vector<ia::Interval<float>> x, y, z, out(static_cast<std::size_t>(n));
-  std::vector<Box> boxes;
-  for (int k = 0; k < n; ++k) {
-    const Box s = test::sub_box(b, rng);
-    x.push_back(enclose<float>(s.lo[0], s.hi[0]));
-    y.push_back(enclose<float>(s.lo[1], s.hi[1]));
-    z.push_back(enclose<float>(s.lo[2], s.hi[2]));
-    boxes.push_back({{x.back().lo, y.back().lo, z.back().lo}, {x.back().hi, y.back().hi, z.back().hi}});
-  }
-  f.boxes(render::BoxBatch<float>{x, y, z}, out);
-  return boxes;
-}
-
-TEST_P(SpecializePaper, FromTheBoxPassEqualsTheFullField) {
-  // A specialization over a box the field's last float batch evaluated takes
-  // its choices from that batch (scenes whose float boxes decide alone) and
-  // equals the full field there as the box pass's does.
-  const test::Compiled c = test::compile_paper(GetParam());
-  ASSERT_NE(c.fn, nullptr);
-  auto full = tape_field(c.module(), *c.fn, 0.25);
-  std::mt19937_64 rng(41);
-  int failures = 0;
-  for (int i = 0; i < 20 && failures == 0; ++i) {
-    const Box b = test::random_box(*c.fn, rng);
-    auto spec = full->specialized(region_of(b));
-    const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 10, rng);  // two passes of lanes
-    for (const Box& sb : boxes) failures += check_region(*full, *spec->specialized(region_of(sb)), sb, rng, "lanes");
-    EXPECT_EQ(spec->specializations_from_boxes(), full->scene().float_box_decides ? boxes.size() : 0u);
   }
 }
 
