@@ -85,7 +85,8 @@ std::vector<Box> evaluate_sub_boxes(TapeField& f, const Box& b, int n, std::mt19
     x.push_back(enclose<float>(s.lo[0], s.hi[0]));
     y.push_back(enclose<float>(s.lo[1], s.hi[1]));
     z.push_back(enclose<float>(s.lo[2], s.hi[2]));
-    boxes.push_back({{x.back().lo, y.back().lo, z.back().lo}, {x.back().hi, y.back().hi, z.back().hi}});
+    const auto d = [](float v) { return static_cast<double>(v); };
+    boxes.push_back({{d(x.back().lo), d(y.back().lo), d(z.back().lo)}, {d(x.back().hi), d(y.back().hi), d(z.back().hi)}});
   }
   f.boxes(render::BoxBatch<float>{x, y, z}, out);
   return boxes;
