@@ -13,16 +13,18 @@
 
 namespace csg::eval {
 
+// 64 bytes, one cache line: specialization copies the kept ones.
 struct Instr {
   ir::Op op;
   std::uint8_t arity = 0;        // ir::op_info(op).arity, at hand for the tape sweeps
   std::uint32_t out = 0;         // slot written
   std::uint32_t a = 0, b = 0, c = 0;  // operand slots (arity of them)
+  float flo = 0, fhi = 0;        // Const: the double enclosure rounded outward to float
   std::int64_t iimm = 0;         // Pown exponent, Param index, BConst value
   double imm = 0;                // Const: the double value
   double lo = 0, hi = 0;         // Const: the double enclosure of the real value
-  float fimm = 0, flo = 0, fhi = 0;  // Const: the same, rounded to float (the enclosure outward)
 };
+static_assert(sizeof(Instr) <= 64, "an Instr fits a cache line");
 
 struct Tape {
   std::vector<Instr> instrs;
@@ -62,16 +64,29 @@ enum Choice : std::uint8_t { kBoth = 0, kOperand0 = 1, kOperand1 = 2, kOperand2 
 // assigns slots (a value's slot is taken at its last use, seen first, and
 // freed where it is written), so the working set is the peak number of
 // values alive at once. Only scratch's buffers and the result allocate.
+// With `source`, also each new instruction's position in `tape`.
 Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, std::span<const std::size_t> roots,
-                     TapeScratch& scratch);
+                     TapeScratch& scratch, std::vector<std::uint32_t>* source = nullptr);
 
 // A scene ready to evaluate: the tapes built from its function. Immutable
 // and shared between the Fields that use it.
 struct Scene {
-  Tape field;  // roots: field
+  // The tape of root field: `all` itself where all's other roots are the
+  // field's value or leaves (a .vm model's constant material and surface =
+  // field: a leaf or two more per pass, no tape of its own), else own_field.
+  const Tape& field() const { return field_is_all ? all : own_field; }
   Tape all;    // roots: field, material, surface
   Tape colour;  // roots: the colour result's r, g, b, specular (no results without one)
   std::size_t num_params = 0;
+  bool field_is_all = false;
+  Tape own_field;  // roots: field (empty where field_is_all)
+  // Per instruction of field(), its position in `all` (empty where field_is_all: the same).
+  std::vector<std::uint32_t> field_in_all;
+  // Whether every op of `all` is exact or correctly rounded in double and
+  // float points (point_ops.hpp) and enclosed by its float interval op, so
+  // that a float box's enclosures hold the double point values too, and a
+  // choice the float box proves alone holds for double and float points.
+  bool float_box_decides = false;
 };
 enum : std::size_t { kAllField = 0, kAllMaterial = 1, kAllSurface = 2 };
 

@@ -115,10 +115,61 @@ ia::Interval8f short_pass(const Instr& in, std::size_t count, ia::Interval8f x, 
   }
   return ia::Interval8f::load(l, h);
 }
+
+// The lanes of m as bits (lane l: bit l).
+std::uint8_t lane_bits(ia::lanes::M8 m) {
+  unsigned bits = 0;
+  for (int l = 0; l < kLanes; ++l) bits |= static_cast<unsigned>(ia::lanes::lane(m, l)) << l;
+  return static_cast<std::uint8_t>(bits);
+}
+
+// The lanes where a min, max or select takes each side (vm_boxes.cpp's
+// min_choice, max_choice, select_choice, lane by lane) as LaneChoices' bit
+// planes: read before the result is written, which may share an operand's
+// slot.
+void record_choice(const Instr& in, const ia::Interval8f& a, const ia::Interval8f& b, const ia::Tri8& p,
+                   std::array<std::uint8_t, 2>& planes) {
+  using namespace ia::lanes;
+  static_assert(kOperand0 == 1 && kOperand1 == 2 && kOperand2 == 3, "the planes are a Choice's two bits");
+  if (in.op == ir::Op::Select) {  // true: operand 1 (plane 1), false: operand 2 (both)
+    const std::uint8_t t = lane_bits(p.t), f = lane_bits(p.f);
+    planes = {f, static_cast<std::uint8_t>(t | f)};
+    return;
+  }
+  const M8 defined = le(a.lo, a.hi) & le(b.lo, b.hi);  // false for empty and NaN bounds
+  const bool min = in.op == ir::Op::Min;
+  const M8 first = defined & (min ? le(a.hi, b.lo) : le(b.hi, a.lo));
+  const M8 second = defined & (min ? lt(b.hi, a.lo) : lt(a.hi, b.lo));
+  planes = {lane_bits(first), lane_bits(second)};  // operand 0: plane 0, operand 1: plane 1
+}
+
+bool is_choice(ir::Op op) { return op == ir::Op::Min || op == ir::Op::Max || op == ir::Op::Select; }
+
+// One pass of up to 8 boxes over the tape; with kRecord, the choices into
+// planes (a pair per instruction).
+template <bool kRecord>
+void run_pass(const Tape& tape, ia::Interval8f* v, ia::Tri8* bv, const BoxLeaves8& leaf, std::size_t count,
+              std::array<std::uint8_t, 2>* planes) {
+  using I8 = ia::Interval8f;
+  const bool full = count == static_cast<std::size_t>(kLanes);
+  const std::size_t n = tape.instrs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Instr& in = tape.instrs[i];
+    if constexpr (kRecord) {
+      if (is_choice(in.op)) record_choice(in, v[in.a], v[in.b], bv[in.a], planes[i]);
+    }
+    I8 r = I8::empty();
+    ia::Tri8 rb = leaf.no;
+    if (!full && lane_by_lane(in.op)) r = short_pass(in, count, v[in.a], v[in.b]);
+    else ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
+    v[in.out] = r;
+    bv[in.out] = rb;
+  }
+}
 }  // namespace
 
 void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Interval<float>> out,
-                const Inputs& inputs) {
+                const Inputs& inputs, LaneChoices* record) {
   using I8 = ia::Interval8f;
   if (!lanes8_) lanes8_.reset(new Lanes8Scratch);
   const std::size_t slots = std::max<std::size_t>(tape.num_slots, 1);
@@ -128,23 +179,43 @@ void Vm::boxes8(const Tape& tape, render::BoxBatch<float> bb, std::span<ia::Inte
   ia::Tri8* bv = lanes8_->tri.data();
   const I8 t = I8::broadcast(enclose<float>(inputs.t, inputs.t));
   const ia::Tri8 yes = tri_const(true), no = tri_const(false);
-  const std::size_t n = out.size();
+  const std::size_t n = out.size(), length = tape.instrs.size();
+  if (record) {
+    const std::size_t passes = (n + kLanes - 1) / kLanes;
+    record->tape = &tape;
+    record->boxes.resize(n);
+    for (std::size_t e = 0; e < n; ++e) record->boxes[e] = {bb.x[e], bb.y[e], bb.z[e]};
+    record->planes.assign(passes * length, {});
+  }
   for (std::size_t start = 0; start < n; start += kLanes) {
     const std::size_t count = std::min<std::size_t>(kLanes, n - start);
     const I8 x = gather(bb.x, start, count), y = gather(bb.y, start, count), z = gather(bb.z, start, count);
     const BoxLeaves8 leaf{x, y, z, t, inputs.params, yes, no};
-    const bool full = count == static_cast<std::size_t>(kLanes);
-    for (const Instr& in : tape.instrs) {
-      I8 r = I8::empty();
-      ia::Tri8 rb = no;
-      if (!full && lane_by_lane(in.op)) r = short_pass(in, count, v[in.a], v[in.b]);
-      else ir::interval_step(in, v[in.a], v[in.b], v[in.c], bv[in.a], bv[in.b], leaf, r, rb);
-      v[in.out] = r;
-      bv[in.out] = rb;
+    if (record) {
+      const std::size_t at = start / kLanes * length;
+      run_pass<true>(tape, v, bv, leaf, count, record->planes.data() + at);
+    } else {
+      run_pass<false>(tape, v, bv, leaf, count, nullptr);
     }
     float lo[kLanes], hi[kLanes];
     v[tape.results[0]].store(lo, hi);
     for (std::size_t l = 0; l < count; ++l) out[start + l] = {lo[l], hi[l]};
+  }
+}
+
+void LaneChoices::of_box(std::size_t e, std::span<const std::uint32_t> at, std::span<std::uint8_t> out) const {
+  const std::size_t length = tape ? tape->instrs.size() : 0;
+  CSG_CHECK(tape && e < boxes.size() && (at.empty() || at.size() == length) && out.size() >= length,
+            "no recorded box to read choices from");
+  const std::array<std::uint8_t, 2>* p = planes.data() + e / kLanes * length;
+  const unsigned lane = e % kLanes;
+  const auto choice = [&](std::size_t i) {
+    return static_cast<std::uint8_t>(((p[i][0] >> lane) & 1u) | (((p[i][1] >> lane) & 1u) << 1));
+  };
+  if (at.empty()) {
+    for (std::size_t i = 0; i < length; ++i) out[i] = choice(i);
+  } else {
+    for (std::size_t i = 0; i < length; ++i) out[at[i]] = choice(i);
   }
 }
 

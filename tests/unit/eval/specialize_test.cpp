@@ -2,7 +2,8 @@
 // specialized field equals the full one exactly at points inside (double and
 // float points, surface values, materials, gradients), and its enclosures
 // over the box and sub-boxes are inside the full field's and still hold the
-// point values. A deep union specialized over a small box costs one sphere.
+// point values, also where the choices come from a float box batch the
+// field evaluated. A deep union specialized over a small box costs one sphere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +75,23 @@ int check_region(TapeField& full, TapeField& spec, const Box& b, std::mt19937_64
   return failures;
 }
 
+// Float boxes of `n` sub-boxes of b, evaluated in one batch by `f` (which
+// records their choices), and each box as a double Box.
+std::vector<Box> evaluate_sub_boxes(TapeField& f, const Box& b, int n, std::mt19937_64& rng) {
+  std::vector<ia::Interval<float>> x, y, z, out(static_cast<std::size_t>(n));
+  std::vector<Box> boxes;
+  for (int k = 0; k < n; ++k) {
+    const Box s = test::sub_box(b, rng);
+    x.push_back(enclose<float>(s.lo[0], s.hi[0]));
+    y.push_back(enclose<float>(s.lo[1], s.hi[1]));
+    z.push_back(enclose<float>(s.lo[2], s.hi[2]));
+    const auto d = [](float v) { return static_cast<double>(v); };
+    boxes.push_back({{d(x.back().lo), d(y.back().lo), d(z.back().lo)}, {d(x.back().hi), d(y.back().hi), d(z.back().hi)}});
+  }
+  f.boxes(render::BoxBatch<float>{x, y, z}, out);
+  return boxes;
+}
+
 class SpecializePaper : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
@@ -92,6 +110,13 @@ TEST_P(SpecializePaper, EqualsTheFullFieldInsideTheRegion) {
     auto deeper = spec->specialized(region_of(sb));
     EXPECT_LE(deeper->tape_length(), spec->tape_length());
     failures += check_region(*full, *deeper, sb, rng, "twice");
+    if (i >= 20) continue;
+    // From the box pass: sub-boxes the specialization evaluated in one batch
+    // (two passes of lanes), each specialized from it, which takes the
+    // batch's choices where the scene's float boxes decide alone.
+    const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 10, rng);
+    for (const Box& lb : boxes) failures += check_region(*full, *spec->specialized(region_of(lb)), lb, rng, "lanes");
+    EXPECT_EQ(spec->specializations_from_boxes(), full->scene().float_box_decides ? boxes.size() : 0u);
   }
 }
 
@@ -149,6 +174,30 @@ TEST(Specialize, ADeepUnionCostsOneSphereOverASmallBox) {
     EXPECT_LE(spec->tape_length(), sphere + 1) << k;  // + the material constant
     EXPECT_EQ(check_region(*full, *spec, b, rng, "sphere " + std::to_string(k)), 0);
   }
+}
+
+TEST(Specialize, FromTheBoxPassOnlyForTheBoxesItEvaluated) {
+  const ir::Module m = spheres(100);
+  auto full = tape_field(m, m.scenes[0]);
+  ASSERT_TRUE(full->scene().float_box_decides);
+  EXPECT_EQ(full->specializations_from_boxes(), 0u);
+  const Box b{{3.5, -0.3, -0.3}, {8.5, 0.3, 0.3}};
+  auto spec = full->specialized(region_of(b));
+  std::mt19937_64 rng(7);
+  const std::vector<Box> boxes = evaluate_sub_boxes(*spec, b, 9, rng);
+  for (const Box& sb : boxes) {
+    auto deeper = spec->specialized(region_of(sb));
+    EXPECT_LE(deeper->tape_length(), spec->tape_length());
+    EXPECT_EQ(check_region(*full, *deeper, sb, rng, "sub-box"), 0);
+  }
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
+  spec->specialized(region_of(b));  // not among the batch: a box pass of its own
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
+  // New inputs drop the batch.
+  const std::vector<Box> again = evaluate_sub_boxes(*spec, b, 1, rng);
+  spec->set_inputs(0.5, {});
+  spec->specialized(region_of(again[0]));
+  EXPECT_EQ(spec->specializations_from_boxes(), boxes.size());
 }
 
 TEST(Specialize, EmptyAndNaNEnclosuresDecideNothing) {
@@ -222,8 +271,10 @@ TEST(Specialize, AChosenOperandReadAgainLaterKeepsItsValue) {
   auto full = tape_field(m, m.scenes[0]);
   const Box box{{0, -1, 0}, {1, 1, 0.5}};
   auto spec = full->specialized(region_of(box));
-  EXPECT_EQ(full->tape_length(), 13u);
-  EXPECT_EQ(spec->tape_length(), 5u);  // x, 3, a, m1 * a as a * a, the sum
+  // The field tape is the all tape here (constant material, surface =
+  // field): one instruction more, the material's 0.
+  EXPECT_EQ(full->tape_length(), 14u);
+  EXPECT_EQ(spec->tape_length(), 6u);  // x, 3, a, m1 * a as a * a, the sum, the material
   std::mt19937_64 rng(11);
   EXPECT_EQ(check_region(*full, *spec, box, rng, "aliases"), 0);
 }
