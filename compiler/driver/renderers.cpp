@@ -91,6 +91,8 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   // On with the VM (its pruning, on nodes of many rays, pays on deep unions
   // and long tapes), off with the interpreter and the kernel, whose specialize is a clone.
   cpu.specialize = options.cpu_specialize.value_or(eval.eval == CpuEval::Vm);
+  // The interpreter evaluates box by box: lookahead's extra boxes would cost it their own time.
+  cpu.lookahead = options.cpu_lookahead && eval.eval != CpuEval::Interp;
   Frame f;
   render::CpuStats st;
   f.image = render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, cpu, &st);

@@ -29,6 +29,7 @@ struct RendererOptions {
   render::gl::GlSession* gl_session = nullptr;
   // cpu: the culling switches (runtime/render/cpu/render_cpu.hpp).
   bool cpu_region_cull = true;
+  bool cpu_lookahead = true;  // --no-lookahead: off
   std::optional<bool> cpu_specialize{};  // unset: on with the tape VM (see cpu_frame)
   // The tape VM where this CPU runs it: with float boxes, 8 lanes per call
   // (docs/performance.md, "cpu on 3D scenes").

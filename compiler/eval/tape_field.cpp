@@ -10,9 +10,19 @@ namespace csg::eval {
 
 using render::check_sizes;
 
+namespace {
+// What specialization prunes: a min, max or select on the `all` tape (field, material, surface).
+bool has_choice(const Tape& tape) {
+  return std::any_of(tape.instrs.begin(), tape.instrs.end(), [](const Instr& in) {
+    return in.op == ir::Op::Min || in.op == ir::Op::Max || in.op == ir::Op::Select;
+  });
+}
+}  // namespace
+
 TapeField::TapeField(std::shared_ptr<const Scene> scene, std::shared_ptr<const Scene> base,
                      std::vector<double> defaults)
-    : scene_(std::move(scene)), base_(std::move(base)), defaults_(std::move(defaults)), params_(defaults_) {
+    : scene_(std::move(scene)), base_(std::move(base)), defaults_(std::move(defaults)), params_(defaults_),
+      has_choices_(has_choice(scene_->all)) {
   if (scene_->num_params > params_.size())
     throw std::invalid_argument("the function reads " + std::to_string(scene_->num_params) + " params, the module has " +
                                 std::to_string(params_.size()));
@@ -32,6 +42,7 @@ void TapeField::set_inputs(double t, std::span<const double> params) {
   if (base_ && (next != params_ || t != t_)) {
     scene_ = base_;
     base_ = nullptr;
+    has_choices_ = has_choice(scene_->all);
   }
   t_ = t;
   params_ = std::move(next);

@@ -22,6 +22,8 @@ class TapeField final : public render::Field {
 
   std::unique_ptr<render::Field> clone() const override;
   std::unique_ptr<render::Field> specialize(const render::Region& region) const override;
+  // Whether a min, max or select is left on the tapes to decide.
+  bool specializable() const override { return has_choices_; }
   void set_inputs(double t, std::span<const double> params) override;
 
   void points(render::PointBatch<double> p, std::span<double> out) override;
@@ -48,6 +50,7 @@ class TapeField final : public render::Field {
   std::vector<double> defaults_;
   std::vector<double> params_;
   double t_ = 0;
+  bool has_choices_ = false;
   mutable Vm vm_;
   mutable std::vector<std::uint8_t> choices_;
   mutable TapeScratch scratch_;

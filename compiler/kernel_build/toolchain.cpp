@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 extern char** environ;
 
@@ -48,7 +50,8 @@ std::string find_program(const std::string& name) {
   return "";
 }
 
-Toolchain find_toolchain() {
+namespace {
+Toolchain probe_toolchain() {
   const std::string given = env("CXX");
   const std::string name = given.empty() ? "c++" : given;
   Toolchain t;
@@ -63,6 +66,20 @@ Toolchain find_toolchain() {
   const int rc = run_program({t.cxx, "--version"}, "", &version);
   if (rc != 0) throw BuildError("the C++ compiler " + t.cxx + " does not run ('" + t.cxx + " --version' failed)");
   t.identity = t.cxx + "\n" + version;
+  return t;
+}
+}  // namespace
+
+Toolchain find_toolchain() {
+  // `c++ --version` forks a compiler: once per process for each $CXX and
+  // PATH, so a bench or viewer frame's cache look-up does not run it again.
+  static std::mutex mutex;
+  static std::map<std::string, Toolchain> known;
+  const std::string key = env("CXX") + '\n' + env("PATH");
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = known.find(key); it != known.end()) return it->second;
+  Toolchain t = probe_toolchain();  // a BuildError is not remembered: the next call looks again
+  known.emplace(key, t);
   return t;
 }
 

@@ -25,7 +25,8 @@ struct Toolchain {
 std::string find_program(const std::string& name);
 
 // $CXX (when set and non-empty), else c++ on PATH. BuildError naming what it
-// looked for when there is none.
+// looked for when there is none. Found once per process for each value of
+// $CXX and PATH (a compiler replaced while csgc runs keeps its old identity).
 Toolchain find_toolchain();
 // $AR, else ar on PATH; BuildError when there is none.
 std::string find_ar();

@@ -193,6 +193,8 @@ class RegionCheckingField final : public Field {
     check({r.lo[0], r.hi[0]}, {r.lo[1], r.hi[1]}, {r.lo[2], r.hi[2]});
     return std::make_unique<RegionCheckingField>(inner_->specialize(r), &r, violations_, specializations_);
   }
+  // Always: the regions are what this test checks, whatever the inner Field prunes.
+  bool specializable() const override { return true; }
   void set_inputs(double t, std::span<const double> params) override { inner_->set_inputs(t, params); }
   void points(PointBatch<double> p, std::span<double> out) override {
     for (std::size_t i = 0; i < p.size(); ++i) check({p.x[i], p.x[i]}, {p.y[i], p.y[i]}, {p.z[i], p.z[i]});

@@ -99,7 +99,7 @@ Runner add_render_command(CLI::App& app) {
   auto* two_d = cmd->add_flag("--2d", a->two_d,
                               "Render the f < 0 region of the plane z = 0 over [-1, 1]^2 as a mask PNG (white inside)");
   for (const char* ray_only : {"--camera", "--shadows", "--reflections", "--transparency", "--gradient-shading",
-                               "--backend", "--gl", "--no-region-cull", "--eps", "--shadow-eps", "--max-steps"})
+                               "--backend", "--gl", "--no-region-cull", "--no-lookahead", "--eps", "--shadow-eps", "--max-steps"})
     two_d->excludes(ray_only);
   CLI::Option* eval = cmd->get_option("--eval");
   return [a, eval] {

@@ -47,6 +47,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--threads", a.threads, "Threads of the CPU renderers (reference, cpu, embree; default: one per core)")
       ->check(CLI::Range(1u, 1024u));
   cmd.add_flag("--no-region-cull", a.no_region_cull, "cpu: bisect every ray over its whole span (no tile x depth culling)");
+  cmd.add_flag("--no-lookahead", a.no_lookahead,
+               "cpu: a packet's idle lanes stay idle (no evaluation of the working rays' next segments)");
   cmd.add_flag("--refine", a.refine,
                "cpu: refine each hit inside its eps leaf by regula falsi where IA proves a sign change");
   cmd.add_flag("--no-packets", a.no_packets, "embree: cast primary rays one at a time (rtcIntersect1), not in 8-ray packets");
@@ -69,6 +71,7 @@ driver::RendererOptions renderer_options(const RenderArgs& a) {
   o.gl = a.gl;
   o.threads = a.threads;
   o.cpu_region_cull = !a.no_region_cull;
+  o.cpu_lookahead = !a.no_lookahead;
   o.embree_packets = !a.no_packets;
   o.cpu_refine = a.refine;
   if (a.specialize != "auto") o.cpu_specialize = a.specialize == "on";

@@ -12,6 +12,7 @@ struct RenderArgs : driver::RenderRequest {
   bool gradient_shading = false;
   unsigned threads = 0;  // CPU renderers; 0: one per core
   bool no_region_cull = false;
+  bool no_lookahead = false;
   bool refine = false;
   bool no_packets = false;  // embree: rtcIntersect1 per primary ray
   std::string eval = "auto";         // cpu: interp, vm, kernel or auto

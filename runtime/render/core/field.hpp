@@ -64,6 +64,10 @@ class Field {
     (void)region;
     return clone();
   }
+  // Whether specialize() can return a Field cheaper than this one anywhere:
+  // false when it would only copy it (the default's clone; a tape with no
+  // choice left to decide), so callers skip it and keep this Field.
+  virtual bool specializable() const { return false; }
   // Time and every param value, in the scene description's param order.
   virtual void set_inputs(double t, std::span<const double> params) = 0;
 

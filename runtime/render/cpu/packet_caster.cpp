@@ -19,9 +19,28 @@ template <class T> bool may_hold_zero(ia::Interval<T> f) {
 }
 }  // namespace
 
-PacketCaster::PacketCaster(bool float_boxes, bool refine) : float_boxes_(float_boxes), refine_(refine) {
+PacketCaster::PacketCaster(bool float_boxes, bool refine, bool lookahead)
+    : float_boxes_(float_boxes), refine_(refine), lookahead_(lookahead) {
   for (auto& s : stacks_) s.reserve(64);
 }
+
+namespace {
+// A lane's bisection state as its next steps would leave it: the segment
+// [a, b], and its stack of far ends as the lane's real stack less `pops`
+// of its top, plus `pushed` on top.
+struct Lookahead {
+  double a, b;
+  std::size_t pops;
+  int pushed_count;
+  double pushed[kLanes];
+};
+
+// Whether [a, b], holding 0, is the hit leaf (step 2's test).
+bool is_leaf(double a, double b, double eps) {
+  const double mid = 0.5 * (a + b);
+  return b - a <= eps || mid <= a || mid >= b;
+}
+}  // namespace
 
 void PacketCaster::cast(Field& field, std::span<const LaneRay> rays, double eps, std::span<LaneResult> out) {
   const std::size_t n = rays.size();
@@ -49,6 +68,65 @@ void PacketCaster::cast(Field& field, std::span<const LaneRay> rays, double eps,
     }
     ++kept;
   };
+  // One call's boxes: entry j is segment [ea[j], eb[j]] of lane el[j]; the
+  // first `count` are the lanes' own segments, the rest (lookahead) the
+  // segments their next steps would take, either way each step goes.
+  double ea[kLanes], eb[kLanes];
+  std::size_t el[kLanes];
+  std::size_t entries = 0;
+  auto add = [&](std::size_t lane, double sa, double sb) {
+    ea[entries] = sa;
+    eb[entries] = sb;
+    el[entries++] = lane;
+  };
+  // Up to kLanes - count more segments, a breadth-first level of each
+  // lane's outcomes at a time, lanes in turn.
+  Lookahead frontier[kLanes][kLanes];
+  std::size_t front_begin[kLanes], front_end[kLanes];
+  auto look_ahead = [&] {
+    for (std::size_t i = 0; i < count; ++i) {
+      frontier[i][0] = Lookahead{a[i], b[i], 0, 0, {}};
+      front_begin[i] = 0;
+      front_end[i] = 1;
+    }
+    bool grew = true;
+    while (entries < kLanes && grew) {
+      grew = false;
+      for (std::size_t i = 0; i < count && entries < kLanes; ++i) {
+        if (front_begin[i] == front_end[i]) continue;
+        const Lookahead st = frontier[i][front_begin[i]++];
+        const std::vector<double>& stack = stacks_[i];
+        // It holds 0 and splits: its near half next, its far half pushed.
+        if (!is_leaf(st.a, st.b, eps) && st.pushed_count < kLanes) {
+          Lookahead near = st;
+          const double mid = 0.5 * (st.a + st.b);
+          near.pushed[near.pushed_count++] = st.b;
+          near.b = mid;
+          add(i, near.a, near.b);
+          if (front_end[i] < kLanes) frontier[i][front_end[i]++] = near;
+          grew = true;
+        }
+        if (entries == kLanes) break;
+        // It is dropped: the next far segment.
+        Lookahead far = st;
+        bool has_far = true;
+        if (far.pushed_count > 0) {
+          far.b = far.pushed[--far.pushed_count];
+        } else if (far.pops < stack.size()) {
+          far.b = stack[stack.size() - 1 - far.pops];
+          ++far.pops;
+        } else {
+          has_far = false;  // a miss
+        }
+        if (has_far) {
+          far.a = st.b;
+          add(i, far.a, far.b);
+          if (front_end[i] < kLanes) frontier[i][front_end[i]++] = far;
+          grew = true;
+        }
+      }
+    }
+  };
   std::array<I, kLanes> bx, by, bz;
   std::array<If, kLanes> fx, fy, fz;
   std::array<bool, kLanes> maybe;
@@ -72,52 +150,72 @@ void PacketCaster::cast(Field& field, std::span<const LaneRay> rays, double eps,
       count = kept;
     } while (count < kLanes && next < n);
     if (count == 0) break;
-    const std::size_t m = count;
+    entries = 0;
+    for (std::size_t i = 0; i < count; ++i) add(i, a[i], b[i]);
+    if (lookahead_ && count < kLanes) look_ahead();
+    const std::size_t m = entries;
     if (float_boxes_) {
       std::array<If, kLanes> f;
-      for (std::size_t i = 0; i < m; ++i) {
-        const SegmentBoxF box = segment_box_float(rays[r[i]].ray, a[i], b[i]);
-        fx[i] = box.x;
-        fy[i] = box.y;
-        fz[i] = box.z;
+      for (std::size_t j = 0; j < m; ++j) {
+        const SegmentBoxF box = segment_box_float(rays[r[el[j]]].ray, ea[j], eb[j]);
+        fx[j] = box.x;
+        fy[j] = box.y;
+        fz[j] = box.z;
       }
       field.boxes(BoxBatch<float>{{fx.data(), m}, {fy.data(), m}, {fz.data(), m}}, {f.data(), m});
-      for (std::size_t i = 0; i < m; ++i) maybe[i] = may_hold_zero(f[i]);
+      for (std::size_t j = 0; j < m; ++j) maybe[j] = may_hold_zero(f[j]);
     } else {
       std::array<I, kLanes> f;
-      for (std::size_t i = 0; i < m; ++i) {
-        const SegmentBox box = segment_box(rays[r[i]].ray, a[i], b[i]);
-        bx[i] = box.x;
-        by[i] = box.y;
-        bz[i] = box.z;
+      for (std::size_t j = 0; j < m; ++j) {
+        const SegmentBox box = segment_box(rays[r[el[j]]].ray, ea[j], eb[j]);
+        bx[j] = box.x;
+        by[j] = box.y;
+        bz[j] = box.z;
       }
       field.boxes(BoxBatch<double>{{bx.data(), m}, {by.data(), m}, {bz.data(), m}}, {f.data(), m});
-      for (std::size_t i = 0; i < m; ++i) maybe[i] = may_hold_zero(f[i]);
+      for (std::size_t j = 0; j < m; ++j) maybe[j] = may_hold_zero(f[j]);
     }
+    // Each lane takes its steps while the call evaluated the segment it is
+    // on: the same steps, evaluations and cap as one call per step.
+    auto evaluated = [&](std::size_t i, bool& result) {
+      for (std::size_t j = 0; j < m; ++j)
+        if (el[j] == i && ea[j] == a[i] && eb[j] == b[i]) {
+          result = maybe[j];
+          return true;
+        }
+      return false;
+    };
     kept = 0;
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t k = r[i];
-      ++out[k].evals;
       std::vector<double>& stack = stacks_[i];
-      if (!maybe[i]) {
-        if (stack.empty()) continue;  // every segment dropped: a miss
-        a[i] = b[i];
-        b[i] = stack.back();
-        stack.pop_back();
-        keep(i, kept);
-        continue;
+      bool working = true, holds = false;
+      while (evaluated(i, holds)) {
+        if (out[k].evals >= rays[k].budget) break;  // the cap answers at the next round
+        ++out[k].evals;
+        if (!holds) {
+          if (stack.empty()) {  // every segment dropped: a miss
+            working = false;
+            break;
+          }
+          a[i] = b[i];
+          b[i] = stack.back();
+          stack.pop_back();
+          continue;
+        }
+        const double mid = 0.5 * (a[i] + b[i]);
+        if (is_leaf(a[i], b[i], eps)) {
+          out[k].hit = true;
+          out[k].t = mid;
+          out[k].leaf_a = a[i];
+          out[k].leaf_b = b[i];
+          working = false;
+          break;
+        }
+        stack.push_back(b[i]);
+        b[i] = mid;
       }
-      const double mid = 0.5 * (a[i] + b[i]);
-      if (b[i] - a[i] <= eps || mid <= a[i] || mid >= b[i]) {
-        out[k].hit = true;
-        out[k].t = mid;
-        out[k].leaf_a = a[i];
-        out[k].leaf_b = b[i];
-        continue;
-      }
-      stack.push_back(b[i]);
-      b[i] = mid;
-      keep(i, kept);
+      if (working) keep(i, kept);
     }
     count = kept;
   }

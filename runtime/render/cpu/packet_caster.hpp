@@ -2,7 +2,9 @@
 // Step 2 of the bisection (docs/rendering.md) for 8 rays in lockstep: each
 // step gathers the segment every working lane is on into one Field::boxes
 // call of up to 8 boxes, then advances each lane on its own; a lane whose
-// ray finishes takes the next ray of the cast.
+// ray finishes takes the next ray of the cast, and with lookahead the lanes
+// left idle evaluate the working rays' next segments, so that one call
+// answers several steps of a ray.
 // Segment ends stay double; the boxes are double (segment_box, the
 // reference's), or (float_boxes) float boxes from round-to-nearest ends
 // widened by an error bound (segment_box_float): one 8-lane float call, the
@@ -40,7 +42,10 @@ struct LaneResult {
 class PacketCaster {
  public:
   // refine: each uncapped hit's t refined inside its leaf (leaf_refine.hpp).
-  explicit PacketCaster(bool float_boxes = false, bool refine = false);
+  // lookahead: a call's lanes that no ray works on evaluate the segments the
+  // working lanes' next steps would take (for a Field whose call of 8 boxes
+  // costs about what one box does).
+  explicit PacketCaster(bool float_boxes = false, bool refine = false, bool lookahead = false);
   // Any number of rays (out.size() == rays.size()): kLanes at a time, a
   // lane whose ray finishes taking the next one (each ray's answer and
   // evaluations are its own, as alone).
@@ -51,6 +56,7 @@ class PacketCaster {
 
   bool float_boxes_;
   bool refine_;
+  bool lookahead_;
   std::array<std::vector<double>, kLanes> stacks_;  // far ends still to visit, per lane
   std::vector<LeafHit> hits_;                        // refine's scratch
   std::vector<std::size_t> hit_rays_;

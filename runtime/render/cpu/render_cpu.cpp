@@ -40,24 +40,20 @@ class Worker final : public SurfaceTracer {
       : s_(s),
         field_(s.field->clone()),
         tiles_(*s.options, s.job->eps, s.job->max_steps, stats),
-        packet_(s.options->float_boxes, s.options->refine) {
+        packet_(s.options->float_boxes, s.options->refine, s.options->float_boxes && s.options->lookahead) {
     field_->set_inputs(s.job->t, s.setup.params);
   }
 
   CpuStats stats;
 
   std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
-    ++stats.rays;
-    const std::optional<Span> span = clip_to_box(ray, s_.scene->bounds_lo, s_.scene->bounds_hi, t_min);
-    if (!span) return std::nullopt;
-    const LaneRay lane{ray, span->t0, span->t1, s_.job->max_steps};
-    LaneResult r;
-    packet_.cast(*field_, {&lane, 1}, eps, {&r, 1});
-    stats.interval_evals += r.evals;
-    if (!r.hit) return std::nullopt;
-    if (r.capped) ++stats.capped_rays;
-    return surface_hit(*field_, *s_.scene, s_.setup, ray, r.t);
+    const std::optional<double> t = first_hit(ray, t_min, eps);
+    if (!t) return std::nullopt;
+    return surface_hit(*field_, *s_.scene, s_.setup, ray, *t);
   }
+
+  // A shadow ray's answer needs no hit record (its normal and material).
+  bool occluded(const Ray& ray, double eps) override { return first_hit(ray, 0, eps).has_value(); }
 
   void tile(int tx, int ty, image::Image& img) {
     const RenderJob& job = *s_.job;
@@ -95,6 +91,20 @@ class Worker final : public SurfaceTracer {
   }
 
  private:
+  // A shading ray cast alone over its whole span: its hit's t.
+  std::optional<double> first_hit(const Ray& ray, double t_min, double eps) {
+    ++stats.rays;
+    const std::optional<Span> span = clip_to_box(ray, s_.scene->bounds_lo, s_.scene->bounds_hi, t_min);
+    if (!span) return std::nullopt;
+    const LaneRay lane{ray, span->t0, span->t1, s_.job->max_steps};
+    LaneResult r;
+    packet_.cast(*field_, {&lane, 1}, eps, {&r, 1});
+    stats.interval_evals += r.evals;
+    if (!r.hit) return std::nullopt;
+    if (r.capped) ++stats.capped_rays;
+    return r.t;
+  }
+
   void pixel(const TileRay& r, const SurfaceHit* record, image::Image& img, std::size_t index) {
     ++stats.rays;
     ++stats.primary_rays;
@@ -112,7 +122,7 @@ class Worker final : public SurfaceTracer {
   // points +- 2h), where its point values are field_'s: the same records.
   Field& shading_field() {
     shading_.reset();
-    if (!s_.options->specialize || hit_rays_.size() <= kSpecializeMinHits) return *field_;
+    if (!s_.options->specialize || hit_rays_.size() <= kSpecializeMinHits || !field_->specializable()) return *field_;
     Region r{{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
     for (std::size_t i = 0; i < hit_rays_.size(); ++i) {
       const Vec3 p = hit_rays_[i].origin + hit_ts_[i] * hit_rays_[i].dir;

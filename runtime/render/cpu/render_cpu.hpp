@@ -26,6 +26,12 @@ struct CpuOptions {
   // Each hit's t refined inside its eps leaf where IA proves a sign change
   // (docs/rendering.md, "Refining a hit inside its leaf"). Off: the leaf's midpoint.
   bool refine = false;
+  // With float boxes: the lanes of a packet's call that no ray works on
+  // evaluate the segments the working rays' next steps would take (the same
+  // answers and evaluation counts; fewer calls). For a Field whose 8-box
+  // float call costs about one box's (the tape VM, kernels); off for one
+  // that evaluates box by box (the interpreter).
+  bool lookahead = true;
 };
 
 struct CpuStats : RayStats {

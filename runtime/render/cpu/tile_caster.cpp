@@ -26,7 +26,7 @@ bool live_in(const TileRay& r, double ta, double tb) { return r.in_bounds && !r.
 
 TileCaster::TileCaster(const CpuOptions& options, double eps, std::int64_t max_steps,
                        CpuStats& stats)
-    : options_(options), eps_(eps), max_steps_(max_steps), stats_(stats), packets_(options.float_boxes, options.refine) {}
+    : options_(options), eps_(eps), max_steps_(max_steps), stats_(stats), packets_(options.float_boxes, options.refine, options.float_boxes && options.lookahead) {}
 
 void TileCaster::cast(Field& field, std::vector<TileRay>& rays, int w, int h) {
   rays_ = &rays;
@@ -34,10 +34,9 @@ void TileCaster::cast(Field& field, std::vector<TileRay>& rays, int w, int h) {
   field_for_cap_ = &field;
   if (!options_.region_cull) {
     // The tile's rays in one cast: lanes refill as rays finish.
-    std::vector<TileRay*> group;
     for (TileRay& r : rays)
-      if (r.in_bounds) group.push_back(&r);
-    if (!group.empty()) bisect(field, group, -HUGE_VAL, HUGE_VAL);
+      if (r.in_bounds) enqueue(field, r, -HUGE_VAL, HUGE_VAL);
+    flush();
     return;
   }
   double ta = HUGE_VAL, tb = -HUGE_VAL;
@@ -47,16 +46,20 @@ void TileCaster::cast(Field& field, std::vector<TileRay>& rays, int w, int h) {
     tb = std::max(tb, r.t1);
   }
   if (ta <= tb) node(field, 0, 0, w, h, ta, tb);
+  flush();
 }
 
 // The hull of the live rays of a rect over [ta, tb]: their ends in
 // round-to-nearest (one error bound for all, in hull_box), origins, directions.
-TileCaster::Hull TileCaster::hull(int x0, int y0, int w, int h, double ta, double tb) const {
+TileCaster::Hull TileCaster::hull(int x0, int y0, int w, int h, double ta, double tb) {
   const std::vector<TileRay>& rays = *rays_;
   Hull u;
   for (int y = y0; y < y0 + h; ++y)
     for (int x = x0; x < x0 + w; ++x) {
       const TileRay& r = rays[static_cast<std::size_t>(y * width_ + x)];
+      // Whether a queued ray is still live is known once the queue is cast
+      // (which touches no ray of this rect before it in the loop).
+      if (r.queued) flush();
       if (!live_in(r, ta, tb)) continue;
       ++u.live;
       const double a = std::max(ta, r.t0), b = std::min(tb, r.t1);
@@ -123,21 +126,30 @@ void TileCaster::node(Field& field, int x0, int y0, int w, int h, double ta, dou
 // halves of a rect hold different rays, so their boxes go in one call.
 void TileCaster::visit(Field& field, int x0, int y0, int w, int h, double ta, double tb, const Hull& u, bool maybe,
                        const Region& region) {
-  std::vector<TileRay>& rays = *rays_;
   if (!maybe) {
     ++stats_.regions_culled;
     return;
   }
-  const int live = u.live;
   std::unique_ptr<Field> specialized;
   Field* f = &field;
   // A specialization costs a few box evaluations of the whole tape: it pays
   // only where many rays evaluate below it (measured, docs/performance.md).
-  if (options_.specialize && live > kSpecializeMinRays) {
+  // Skipped where the Field has nothing left to prune (no choice on its
+  // tapes, or every one decided above): its specialization would equal it.
+  if (options_.specialize && u.live > kSpecializeMinRays && field.specializable()) {
     specialized = field.specialize(region);
     ++stats_.specializations;
     f = specialized.get();
   }
+  descend(*f, x0, y0, w, h, ta, tb, u);
+  // The queued rays are cast on the specialized Field before it goes.
+  if (specialized && queue_field_ == specialized.get()) flush();
+}
+
+// A visited node's children (split rect or segment) or, at a leaf, its rays queued.
+void TileCaster::descend(Field& field, int x0, int y0, int w, int h, double ta, double tb, const Hull& u) {
+  std::vector<TileRay>& rays = *rays_;
+  const int live = u.live;
   const double depth = tb - ta;
   // How wide the rect's rays spread over the segment: origins (orthographic
   // cameras) plus directions times distance (perspective).
@@ -169,44 +181,45 @@ void TileCaster::visit(Field& field, int x0, int y0, int w, int h, double ta, do
     if (n == 0) return;
     bool maybes[2];
     Region regions[2];
-    evaluate(*f, {live_halves, n}, maybes, regions);
+    evaluate(field, {live_halves, n}, maybes, regions);
     for (std::size_t j = 0; j < n; ++j) {
       const int i = index[j];
-      visit(*f, rx[i], ry[i], rw[i], rh[i], ta, tb, halves[i], maybes[j], regions[j]);
+      visit(field, rx[i], ry[i], rw[i], rh[i], ta, tb, halves[i], maybes[j], regions[j]);
     }
     return;
   }
   if (can_split_segment && (depth > lateral || live > kLanes)) {
-    node(*f, x0, y0, w, h, ta, mid);
-    node(*f, x0, y0, w, h, mid, tb);
+    node(field, x0, y0, w, h, ta, mid);
+    node(field, x0, y0, w, h, mid, tb);
     return;
   }
-  TileRay* group[kLanes];
-  std::size_t n = 0;
   for (int y = y0; y < y0 + h; ++y)
     for (int x = x0; x < x0 + w; ++x) {
       TileRay& r = rays[static_cast<std::size_t>(y * width_ + x)];
-      if (!live_in(r, ta, tb)) continue;
-      group[n++] = &r;
-      if (n == kLanes) {
-        bisect(*f, {group, n}, ta, tb);
-        n = 0;
-      }
+      if (live_in(r, ta, tb)) enqueue(field, r, ta, tb);
     }
-  if (n > 0) bisect(*f, {group, n}, ta, tb);
 }
 
-void TileCaster::bisect(Field& field, std::span<TileRay* const> rays, double ta, double tb) {
-  lanes_.resize(rays.size());
-  results_.resize(rays.size());
-  for (std::size_t k = 0; k < rays.size(); ++k) {
-    const TileRay& r = *rays[k];
-    lanes_[k] = LaneRay{r.ray, std::max(ta, r.t0), std::min(tb, r.t1), max_steps_ - r.evals};
+void TileCaster::enqueue(Field& field, TileRay& r, double ta, double tb) {
+  if (queue_field_ != &field) flush();
+  queue_field_ = &field;
+  r.queued = true;
+  queued_.push_back(&r);
+  queued_tb_.push_back(tb);
+  lanes_.push_back(LaneRay{r.ray, std::max(ta, r.t0), std::min(tb, r.t1), max_steps_ - r.evals});
+}
+
+void TileCaster::flush() {
+  if (queued_.empty()) {
+    queue_field_ = nullptr;
+    return;
   }
-  packets_.cast(field, lanes_, eps_, results_);
-  for (std::size_t k = 0; k < rays.size(); ++k) {
-    TileRay& r = *rays[k];
+  results_.resize(lanes_.size());
+  packets_.cast(*queue_field_, lanes_, eps_, results_);
+  for (std::size_t k = 0; k < queued_.size(); ++k) {
+    TileRay& r = *queued_[k];
     const LaneResult& res = results_[k];
+    r.queued = false;
     r.evals += res.evals;
     stats_.interval_evals += res.evals;
     if (res.capped && options_.region_cull) {
@@ -226,10 +239,14 @@ void TileCaster::bisect(Field& field, std::span<TileRay* const> rays, double ta,
       r.done = r.hit = true;
       r.capped = res.capped;
       r.t = res.t;
-    } else if (tb >= r.t1) {
+    } else if (queued_tb_[k] >= r.t1) {
       r.done = true;  // the rest of its span was dropped: a miss
     }
   }
+  queued_.clear();
+  queued_tb_.clear();
+  lanes_.clear();
+  queue_field_ = nullptr;
 }
 
 }  // namespace csg::render::cpu

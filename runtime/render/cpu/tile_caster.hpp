@@ -1,7 +1,9 @@
 #pragma once
 // The primary rays of one tile: region culling over the quadtree x depth
 // subdivision of (tile, depth segment), then per-ray bisection in 8-lane
-// packets at the leaves, near to far.
+// packets at the leaves, near to far. A leaf's rays wait in a queue with
+// the next leaves' (of other rays, on the same Field) so that the packets'
+// lanes refill from all of them.
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -20,6 +22,7 @@ struct TileRay {
   double t0 = 0, t1 = 0;
   std::int64_t evals = 0;  // interval evaluations spent (the cap counts these)
   bool done = false;       // hit, capped, or every segment dropped
+  bool queued = false;     // its leaf segment waits in the queue (done is not known yet)
   bool hit = false, capped = false;
   double t = 0;
 };
@@ -40,12 +43,17 @@ class TileCaster {
   };
 
  private:
-  Hull hull(int x0, int y0, int w, int h, double ta, double tb) const;
+  // Flushes the queue first where the rect holds a queued ray.
+  Hull hull(int x0, int y0, int w, int h, double ta, double tb);
   void evaluate(Field& field, std::span<const Hull* const> hulls, bool* maybe, Region* regions);
   void node(Field& field, int x0, int y0, int w, int h, double ta, double tb);
   void visit(Field& field, int x0, int y0, int w, int h, double ta, double tb, const Hull& u, bool maybe,
              const Region& region);
-  void bisect(Field& field, std::span<TileRay* const> rays, double ta, double tb);
+  void descend(Field& field, int x0, int y0, int w, int h, double ta, double tb, const Hull& u);
+  // A ray's part of [ta, tb] into the queue (flushed first when it holds another Field's rays).
+  void enqueue(Field& field, TileRay& r, double ta, double tb);
+  // Bisects every queued ray (one packet cast) and records what each found.
+  void flush();
 
   const CpuOptions& options_;
   double eps_;
@@ -55,8 +63,12 @@ class TileCaster {
   Field* field_for_cap_ = nullptr;  // the tile's own Field: a capped ray's whole span leaves any region
   int width_ = 0;
   PacketCaster packets_;
-  std::vector<LaneRay> lanes_;  // bisect's scratch
+  // The queue: its rays, the end of each one's segment, their lanes, and the Field they are cast on.
+  std::vector<TileRay*> queued_;
+  std::vector<double> queued_tb_;
+  std::vector<LaneRay> lanes_;
   std::vector<LaneResult> results_;
+  Field* queue_field_ = nullptr;
 };
 
 }  // namespace csg::render::cpu
