@@ -236,7 +236,7 @@ with tempfile.TemporaryDirectory() as tmp:
           err_has="once for the run")
     check("bench cpu, 1 thread, switches off", ["bench", SPHERE, "--size", "16x16", "--eps-sweep", "2^-4:2^-5",
                                                 "--runs", "1", "--csv", os.path.join(tmp, "c.csv"), "--backend", "cpu",
-                                                "--threads", "1", "--no-region-cull", "--specialize", "off"], 0,
+                                                "--threads", "1", "--no-region-cull", "--no-lookahead", "--specialize", "off"], 0,
           err_has="[2/2]")
     check("render cpu stats", ["render", SPHERE, "-o", png, "--size", "16x16", "--backend", "cpu", "--threads", "2",
                                "--specialize", "on", "--stats"], 0, err_has="region evaluations")

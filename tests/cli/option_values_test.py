@@ -54,7 +54,7 @@ with tempfile.TemporaryDirectory() as tmp:
         "--eval": [["jit"], ["fast"]],
     }
     for flag in ["--shadows", "--no-outward-rounding", "--no-opt", "--dump-passes", "--gradient", "--material",
-                 "--gradient-shading", "--stats", "--no-region-cull", "--no-packets"]:
+                 "--gradient-shading", "--stats", "--no-region-cull", "--no-lookahead", "--no-packets"]:
         bad[flag] = [["=maybe"]]  # a flag given a value that is not a boolean
     flags = {
         "check": ["--sandbox"],
@@ -63,10 +63,12 @@ with tempfile.TemporaryDirectory() as tmp:
         "eval": ["--point", "--box", "--t", "--param", "--precision", "--sandbox", "--gradient", "--material"],
         "render": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                    "--transparency", "--backend", "--gl", "-o", "--sandbox", "--shadows", "--gradient-shading",
-                   "--stats", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull", "--no-packets"],
+                   "--stats", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull", "--no-lookahead",
+                   "--no-packets"],
         "bench": ["--size", "--eps", "--shadow-eps", "--max-steps", "--camera", "--t", "--param", "--reflections",
                   "--transparency", "--backend", "--gl", "--eps-sweep", "--runs", "--sandbox", "--shadows",
-                  "--gradient-shading", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull", "--no-packets"],
+                  "--gradient-shading", "--threads", "--specialize", "--eval", "--precision", "--no-region-cull",
+                  "--no-lookahead", "--no-packets"],
     }
     for command, tested in flags.items():
         for flag in tested:

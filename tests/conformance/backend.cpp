@@ -68,8 +68,9 @@ const std::vector<const Backend*>& cpu_modes() {
     v[2].name = "cpu_vm_specialize_float";
     v[2].options.cpu_eval = driver::CpuEval::Vm;
     v[2].options.cpu_specialize = true;
-    v[3].name = "cpu_no_cull_float";
+    v[3].name = "cpu_no_cull_no_lookahead_float";  // both switches off; the other modes have them on
     v[3].options.cpu_region_cull = false;
+    v[3].options.cpu_lookahead = false;
     v[4].name = "cpu_refine_float";
     v[4].options.cpu_refine = true;
     for (Backend& b : v) b.options.cpu_float = true;
