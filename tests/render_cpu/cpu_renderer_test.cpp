@@ -108,6 +108,39 @@ TEST(CpuRenderer, FloatPacketsGiveTheHitsOfSingleRays) {
   }
 }
 
+TEST(CpuRenderer, LookaheadChangesNoAnswerNorCount) {
+  // The idle lanes' boxes only answer steps early: the same image, the same
+  // evaluations and the same capped rays (a cap of 12 caps many) as without.
+  for (const char* path : {"examples/paper/fig7_tangle_sphere.csg", "examples/paper/fig6c_bretzel_torus_shadows.csg"}) {
+    Compiled c = compile(path);
+    ASSERT_NE(c.fn, nullptr);
+    for (int max_steps : {20000, 12}) {
+      driver::SceneJob job = job_of(c, 40, 40);
+      job.max_steps = max_steps;
+      job.effects.shadows = true;
+      job.effects.reflections = 1;
+      for (bool cull : {true, false}) {
+        CpuOptions on;
+        on.threads = 1;
+        on.float_boxes = true;
+        on.region_cull = cull;
+        CpuOptions off = on;
+        off.lookahead = false;
+        CpuStats with, without;
+        const std::string what = std::string(path) + " max_steps " + std::to_string(max_steps) + " cull " +
+                                 std::to_string(cull);
+        expect_same_bits(driver::render_with_cpu(job, on, &with, driver::CpuEval::Vm),
+                         driver::render_with_cpu(job, off, &without, driver::CpuEval::Vm), what);
+        EXPECT_EQ(with.interval_evals, without.interval_evals) << what;
+        EXPECT_EQ(with.capped_rays, without.capped_rays) << what;
+        if (max_steps == 12) {
+          EXPECT_GT(with.capped_rays, 0) << what;
+        }
+      }
+    }
+  }
+}
+
 TEST(CpuRenderer, WithoutCullingIsTheReferenceBitForBit) {
   // Region culling off, the packets bisect each ray's whole span: the same
   // tree, the same answers, the same shading as the reference renderer.

@@ -204,6 +204,23 @@ TEST(Specialize, NothingDecidedKeepsTheParentsTape) {
   EXPECT_NE(&decided->scene(), &full->scene());
 }
 
+TEST(Specialize, SpecializableWhileAChoiceIsLeft) {
+  // The renderers skip specialize() where it could only copy the Field.
+  const ir::Module two = spheres(2), one = spheres(1);
+  EXPECT_FALSE(tape_field(one, one.scenes[0])->specializable());  // no min at all
+  auto full = tape_field(two, two.scenes[0]);
+  EXPECT_TRUE(full->specializable());
+  // Nothing decided: the min is still there to decide over a smaller box.
+  EXPECT_TRUE(full->specialized({{-0.5, -0.2, -0.2}, {2.5, 0.2, 0.2}})->specializable());
+  auto decided = full->specialized({{-0.3, -0.2, -0.2}, {0.3, 0.2, 0.2}});
+  EXPECT_FALSE(decided->specializable());
+  EXPECT_FALSE(decided->clone()->specializable());
+  // New inputs restore the full tape, and its min with it.
+  const std::vector<double> none;
+  decided->set_inputs(1, none);
+  EXPECT_TRUE(decided->specializable());
+}
+
 TEST(Specialize, AChosenOperandReadAgainLaterKeepsItsValue) {
   // field = min(a, b) * a + min(min(a, b), c): the kept operand a of both
   // mins is also read directly, and the inner min is an alias the outer
