@@ -108,62 +108,63 @@ TEST(CpuRenderer, FloatPacketsGiveTheHitsOfSingleRays) {
   }
 }
 
-TEST(CpuRenderer, LookaheadChangesNoAnswerNorCount) {
-  // The idle lanes' boxes only answer steps early: the same image, the same
-  // evaluations and the same capped rays (a cap of 12 caps many) as without.
-  for (const char* path : {"examples/paper/fig7_tangle_sphere.csg", "examples/paper/fig6c_bretzel_torus_shadows.csg"}) {
+// Each scene's 40x40 job with shadows at the default cap and at a cap of
+// 12 (which caps many rays), given to check(path, job).
+template <class Paths, class Check> void for_capped_jobs(const Paths& paths, Check check) {
+  for (const char* path : paths) {
     Compiled c = compile(path);
     ASSERT_NE(c.fn, nullptr);
     for (int max_steps : {20000, 12}) {
       driver::SceneJob job = job_of(c, 40, 40);
       job.max_steps = max_steps;
       job.effects.shadows = true;
-      job.effects.reflections = 1;
-      for (bool cull : {true, false}) {
-        CpuOptions on;
-        on.threads = 1;
-        on.float_boxes = true;
-        on.region_cull = cull;
-        CpuOptions off = on;
-        off.lookahead = false;
-        CpuStats with, without;
-        const std::string what = std::string(path) + " max_steps " + std::to_string(max_steps) + " cull " +
-                                 std::to_string(cull);
-        expect_same_bits(driver::render_with_cpu(job, on, &with, driver::CpuEval::Vm),
-                         driver::render_with_cpu(job, off, &without, driver::CpuEval::Vm), what);
-        EXPECT_EQ(with.interval_evals, without.interval_evals) << what;
-        EXPECT_EQ(with.capped_rays, without.capped_rays) << what;
-        if (max_steps == 12) {
-          EXPECT_GT(with.capped_rays, 0) << what;
-        }
-      }
+      check(std::string(path) + " max_steps " + std::to_string(max_steps), job);
     }
   }
+}
+
+TEST(CpuRenderer, LookaheadChangesNoAnswerNorCount) {
+  // The idle lanes' boxes only answer steps early: the same image, the same
+  // evaluations and the same capped rays as without.
+  const char* const scenes[] = {"examples/paper/fig7_tangle_sphere.csg", "examples/paper/fig6c_bretzel_torus_shadows.csg"};
+  for_capped_jobs(scenes, [](const std::string& where, driver::SceneJob& job) {
+    job.effects.reflections = 1;
+    for (bool cull : {true, false}) {
+      CpuOptions on;
+      on.threads = 1;
+      on.float_boxes = true;
+      on.region_cull = cull;
+      CpuOptions off = on;
+      off.lookahead = false;
+      CpuStats with, without;
+      const std::string what = where + " cull " + std::to_string(cull);
+      expect_same_bits(driver::render_with_cpu(job, on, &with, driver::CpuEval::Vm),
+                       driver::render_with_cpu(job, off, &without, driver::CpuEval::Vm), what);
+      EXPECT_EQ(with.interval_evals, without.interval_evals) << what;
+      EXPECT_EQ(with.capped_rays, without.capped_rays) << what;
+      if (job.max_steps == 12) {
+        EXPECT_GT(with.capped_rays, 0) << what;
+      }
+    }
+  });
 }
 
 TEST(CpuRenderer, WithoutCullingIsTheReferenceBitForBit) {
   // Region culling off, the packets bisect each ray's whole span: the same
   // tree, the same answers, the same shading as the reference renderer.
-  for (const char* path : kScenes) {
-    Compiled c = compile(path);
-    ASSERT_NE(c.fn, nullptr);
-    for (int max_steps : {20000, 12}) {
-      driver::SceneJob job = job_of(c, 40, 40);
-      job.max_steps = max_steps;
-      job.effects.shadows = true;
-      CpuOptions o;
-      o.region_cull = false;
-      o.float_boxes = false;
-      CpuStats cs;
-      RenderStats rs;
-      const image::Image cpu = driver::render_with_cpu(job, o, &cs);
-      const image::Image ref = driver::render_with_reference(job, &rs);
-      expect_same_bits(ref, cpu, std::string(path) + " max_steps " + std::to_string(max_steps));
-      EXPECT_EQ(cs.interval_evals, rs.interval_evals) << path;
-      EXPECT_EQ(cs.capped_primary, rs.capped_primary) << path;
-      EXPECT_EQ(cs.rays, rs.rays) << path;
-    }
-  }
+  for_capped_jobs(kScenes, [](const std::string& what, const driver::SceneJob& job) {
+    CpuOptions o;
+    o.region_cull = false;
+    o.float_boxes = false;
+    CpuStats cs;
+    RenderStats rs;
+    const image::Image cpu = driver::render_with_cpu(job, o, &cs);
+    const image::Image ref = driver::render_with_reference(job, &rs);
+    expect_same_bits(ref, cpu, what);
+    EXPECT_EQ(cs.interval_evals, rs.interval_evals) << what;
+    EXPECT_EQ(cs.capped_primary, rs.capped_primary) << what;
+    EXPECT_EQ(cs.rays, rs.rays) << what;
+  });
 }
 
 TEST(CpuRenderer, CullingKeepsTheReferenceHitsUpToEpsilon) {
