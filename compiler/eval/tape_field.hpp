@@ -24,6 +24,8 @@ class TapeField final : public render::Field {
 
   std::unique_ptr<render::Field> clone() const override;
   std::unique_ptr<render::Field> specialize(const render::Region& region) const override;
+  // Whether a min, max or select is left on the tapes to decide.
+  bool specializable() const override { return has_choices_; }
   void set_inputs(double t, std::span<const double> params) override;
 
   void points(render::PointBatch<double> p, std::span<double> out) override;
@@ -63,6 +65,7 @@ class TapeField final : public render::Field {
   mutable bool records_ = false;
   LaneChoices lanes_;
   mutable std::size_t from_boxes_ = 0;
+  bool has_choices_ = false;
   std::vector<double> channel_;  // one colour channel of a batch
 };
 
