@@ -49,20 +49,33 @@ TEST_P(PointColour, ShadesEachHitWithTheColourThere) {
   EXPECT_EQ(wrong, 0) << b.name;
 }
 
+// Scene main (a smooth blend among CSG) and scene blends (a fillet and a
+// Pasko blend of differently painted balls).
+void expect_example_agrees(const Backend& b, const char* scene, const std::string& key) {
+  Scene s = compile_example("examples/point_colour.csg", scene);
+  ASSERT_NE(s.fn, nullptr);
+  ASSERT_TRUE(s.fn->colour.has_value()) << scene;
+  const driver::SceneJob job = job_for(s, kSize);
+  const image::Image& want = cached_render(oracle_backend(), key, job).img;
+  const image::Image& got = cached_render(b, key, job).img;
+  const image::CompareStats st = image::compare(want, got).stats;
+  EXPECT_GT(st.both_hit, kSize * kSize / 16u) << scene;
+  EXPECT_LE(st.mask_mismatch, 0.01) << scene;
+  EXPECT_LE(st.material_mismatch, 0.01) << scene;
+  // As EffectsAgree.ColorsMatchAcrossBackends without effects.
+  EXPECT_LE(st.color_rmse, 0.01) << b.name << " " << scene;
+}
+
 TEST_P(PointColour, ExampleAgreesWithTheOracle) {
   const Backend& b = *GetParam();
   require_available(b);
-  Scene s = compile_example("examples/point_colour.csg", "main");
-  ASSERT_NE(s.fn, nullptr);
-  const driver::SceneJob job = job_for(s, kSize);
-  const image::Image& want = cached_render(oracle_backend(), "point_colour", job).img;
-  const image::Image& got = cached_render(b, "point_colour", job).img;
-  const image::CompareStats st = image::compare(want, got).stats;
-  EXPECT_GT(st.both_hit, kSize * kSize / 16u);
-  EXPECT_LE(st.mask_mismatch, 0.01);
-  EXPECT_LE(st.material_mismatch, 0.01);
-  // As EffectsAgree.ColorsMatchAcrossBackends without effects.
-  EXPECT_LE(st.color_rmse, 0.01) << b.name;
+  expect_example_agrees(b, "main", "point_colour");
+}
+
+TEST_P(PointColour, ExampleBlendsAgreeWithTheOracle) {
+  const Backend& b = *GetParam();
+  require_available(b);
+  expect_example_agrees(b, "blends", "point_colour_blends");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, PointColour, ::testing::ValuesIn(all_backends()), BackendName());
