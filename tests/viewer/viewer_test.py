@@ -106,6 +106,22 @@ try:
         ok, out = same(cpu_shot, cpu_ref) if os.path.exists(cpu_shot) else (False, "no screenshot")
         check(ok, f"--backend cpu screenshot matches csgc render --backend cpu: {out}")
 
+        # toggle open-bounds (the B key, the panel's checkbox) switches a clipped cylinder's cut disc
+        # to the inside view: each screenshot is csgc render's without and with --open-bounds.
+        tube = os.path.join(tmp, "tube.csg")
+        open(tube, "w").write("scene main bounds(vec3(-1.5, -1.5, -1), vec3(1.5, 1.5, 1)) = x^2 + y^2 - 1;\n")
+        tcam = "eye=0.6,2.2,3.5,at=0,0,0,up=0,1,0,fov=40"
+        cut, opened = os.path.join(tmp, "cut.exr"), os.path.join(tmp, "opened.exr")
+        r = view(env, tube, f"size 48x48\ncamera {tcam}\nscreenshot {cut}\ntoggle open-bounds\nscreenshot {opened}\n", tmp)
+        check(r.returncode == 0, f"toggle open-bounds: {r.returncode} {r.stderr}")
+        for shot, flags in [(cut, []), (opened, ["--open-bounds"])]:
+            ref_shot = shot.replace(".exr", "_ref.exr")
+            render(tube, ref_shot, "--size", "48x48", "--camera", tcam, *flags)
+            ok, out = same(shot, ref_shot) if os.path.exists(shot) else (False, "no screenshot")
+            check(ok, f"viewer screenshot {os.path.basename(shot)} matches csgc render {flags}: {out}")
+        ok, _ = same(cut, opened) if os.path.exists(cut) and os.path.exists(opened) else (True, "")
+        check(not ok, "toggle open-bounds changes the picture")
+
         # Reload: a broken save of an imported file keeps the last picture and reports the
         # diagnostic as csgc check does; a fixed save (written and renamed, as editors do) shows it,
         # with the camera and the param values kept.

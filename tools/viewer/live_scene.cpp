@@ -57,6 +57,7 @@ std::optional<ViewState> LiveScene::load(std::ostream& err, bool* usage_error) {
   v.shadow_eps = job->shadow_eps;
   v.max_steps = job->max_steps;
   v.effects = job->effects;
+  v.open_bounds = request_.open_bounds;
   scene_ = job->scene;
   current_ = std::move(c);
   return v;
@@ -74,7 +75,7 @@ driver::SceneJob LiveScene::job(const ViewState& v, int width, int height) const
   j.shadow_eps = v.shadow_eps;
   j.max_steps = v.max_steps;
   j.effects = v.effects;
-  j.open_bounds = request_.open_bounds;
+  j.open_bounds = v.open_bounds;
   return j;
 }
 

@@ -28,6 +28,7 @@ struct ViewState {
   int max_steps = 20000;
   render::Effects effects;
   bool gradient = false;
+  bool open_bounds = false;  // the bounds only clip rays (RenderJob::open_bounds)
   ViewMode mode = ViewMode::Shaded;
 };
 

@@ -50,7 +50,7 @@ constexpr Command kCommands[] = {
     {"param", StepKind::Param, 2, "param NAME VALUE"},
     {"t", StepKind::Time, 1, "t T"},
     {"eps", StepKind::Eps, 1, "eps E (a number or 2^N)"},
-    {"toggle", StepKind::Toggle, 1, "toggle shadows|reflections|transparency|gradient"},
+    {"toggle", StepKind::Toggle, 1, "toggle shadows|reflections|transparency|gradient|open-bounds"},
     {"wait-frame", StepKind::WaitFrame, 0, "wait-frame"},
     {"screenshot", StepKind::Screenshot, 1, "screenshot PATH.png|PATH.exr"},
     {"screenshot-window", StepKind::ScreenshotWindow, 1, "screenshot-window PATH.png"},
@@ -123,7 +123,8 @@ bool parse_args(Script& s, Step& st, const std::vector<Word>& w) {
       else if (n == "reflections") st.toggle = Toggle::Reflections;
       else if (n == "transparency") st.toggle = Toggle::Transparency;
       else if (n == "gradient") st.toggle = Toggle::Gradient;
-      else return bad(w[1], "toggle '" + n + "': expected shadows, reflections, transparency or gradient");
+      else if (n == "open-bounds") st.toggle = Toggle::OpenBounds;
+      else return bad(w[1], "toggle '" + n + "': expected shadows, reflections, transparency, gradient or open-bounds");
       return true;
     }
     case StepKind::Screenshot:

@@ -15,7 +15,7 @@ namespace csg::viewer {
 enum class StepKind { Size, Camera, Orbit, Param, Time, Eps, Toggle, WaitFrame, Screenshot, ScreenshotWindow,
                       CopyCamera, WaitReload, Quit, WaitDraw, PrintFrame, Close };
 
-enum class Toggle { Shadows, Reflections, Transparency, Gradient };
+enum class Toggle { Shadows, Reflections, Transparency, Gradient, OpenBounds };
 
 struct Step {
   StepKind kind = StepKind::Quit;

@@ -344,6 +344,7 @@ void Viewer::handle_input() {
     if (key(GLFW_KEY_MINUS) || key(GLFW_KEY_KP_SUBTRACT) || key(GLFW_KEY_PAGE_DOWN)) { zoom(view_.camera, 1 / 0.9); moved = true; }
     if (key(GLFW_KEY_R)) { view_.camera = view_.home; dirty_ = true; }
     if (ImGui::IsKeyPressed(GLFW_KEY_C, false)) copy_camera();
+    if (ImGui::IsKeyPressed(GLFW_KEY_B, false)) { view_.open_bounds = !view_.open_bounds; dirty_ = true; }
     if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) playing_ = !playing_;
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) || ImGui::IsKeyPressed(GLFW_KEY_Q, false))
       glfwSetWindowShouldClose(glfw_.window, GLFW_TRUE);
@@ -391,6 +392,7 @@ void Viewer::panel() {
     changed |= ImGui::SliderScalar("transparency", ImGuiDataType_Double, &view_.effects.transparency,
                                    &kZero, &kOne, "%.2f");
     changed |= ImGui::Checkbox("gradient shading", &view_.gradient);
+    changed |= ImGui::Checkbox("open bounds (B)", &view_.open_bounds);
     int mode = static_cast<int>(view_.mode);
     const char* modes[] = {"shaded", "depth", "normal", "material"};
     for (int k = 0; k < 4; ++k) {
@@ -546,6 +548,7 @@ bool Viewer::step(const Step& s) {
         case Toggle::Reflections: view_.effects.reflections = view_.effects.reflections > 0 ? 0 : 1; break;
         case Toggle::Transparency: view_.effects.transparency = view_.effects.transparency > 0 ? 0 : 0.5; break;
         case Toggle::Gradient: view_.gradient = !view_.gradient; break;
+        case Toggle::OpenBounds: view_.open_bounds = !view_.open_bounds; break;
       }
       dirty_ = true;
       return true;
