@@ -279,6 +279,37 @@ Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leav
   return x;
 }
 
+// How far (in cells) a vertex is clamped inside its cell. The four cells
+// around a grid edge lie in four quadrants about it, so their clamped
+// vertices project, across the edge, into four quadrants at least this far
+// from both planes through it: no line holds all four, and the quad's
+// projected area is at least 4 margin^2 cell faces (docs/mesh.md, "Faces").
+// Small enough that a sharp feature on a cell face moves by < 0.02 cell.
+constexpr double kClampMargin = 1e-2;
+
+double distance2(const Vec& p, const Vec& q) {
+  double d = 0;
+  for (std::size_t k = 0; k < 3; ++k) d += (p[k] - q[k]) * (p[k] - q[k]);
+  return d;
+}
+
+double triangle_area(const Vec& a, const Vec& b, const Vec& c) {
+  const Vec u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const Vec n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+// Whether the quad q0 q1 q2 q3 splits along q0-q2 (else q1-q3): the shorter
+// diagonal, which follows a crease, unless that split's smaller triangle is
+// under a tenth of the other split's. Four points not on one line never make
+// both splits degenerate, so the chosen triangles never have zero area.
+bool split_on_first_diagonal(const Vec& q0, const Vec& q1, const Vec& q2, const Vec& q3) {
+  const double first = std::fmin(triangle_area(q0, q1, q2), triangle_area(q0, q2, q3));
+  const double second = std::fmin(triangle_area(q1, q2, q3), triangle_area(q1, q3, q0));
+  const bool shorter_first = distance2(q0, q2) <= distance2(q1, q3);
+  return shorter_first ? !(first < 0.1 * second) : second < 0.1 * first;
+}
+
 }  // namespace
 
 Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOptions& options, MeshStats* stats) {
@@ -299,7 +330,8 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   // A vertex per surface patch of each leaf: a patch per group of inside
   // corners joined by cube edges (so two sheets through one cell get two
   // vertices and the mesh stays manifold). Its QEF point is clamped to the
-  // cell shrunk by a hair, so vertices of different cells never coincide.
+  // cell shrunk by kClampMargin, so the four vertices of a face's quad lie in
+  // four quadrants around its edge, apart from both planes through it.
   Mesh m;
   std::vector<std::int64_t> vertex_of(leaves.size() * 12, -1);  // per leaf and cell edge
   std::vector<Plane> planes;
@@ -335,8 +367,8 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
       if (planes.empty()) continue;
       Vec p = solve_qef(planes);
       for (std::size_t a = 0; a < 3; ++a) {
-        const double lo = g.coord(a, cell[a]), hi = g.coord(a, cell[a] + 1), hair = 1e-6 * (hi - lo);
-        p[a] = std::clamp(p[a], lo + hair, hi - hair);
+        const double lo = g.coord(a, cell[a]), hi = g.coord(a, cell[a] + 1), margin = kClampMargin * (hi - lo);
+        p[a] = std::clamp(p[a], lo + margin, hi - margin);
       }
       for (std::size_t e = 0; e < 12; ++e) {
         if (edge_index[e] < 0) continue;
@@ -379,18 +411,11 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
     if (!x.low_in[ei]) {
       std::swap(q[1], q[3]);
     }
-    auto dist2 = [&](std::int64_t i, std::int64_t j) {
-      double d = 0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const double t = m.vertices[std::size_t(i)][k] - m.vertices[std::size_t(j)][k];
-        d += t * t;
-      }
-      return d;
-    };
     auto tri = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
       m.triangles.push_back({std::uint32_t(i), std::uint32_t(j), std::uint32_t(k)});
     };
-    if (dist2(q[0], q[2]) <= dist2(q[1], q[3])) {
+    if (split_on_first_diagonal(m.vertices[std::size_t(q[0])], m.vertices[std::size_t(q[1])],
+                                m.vertices[std::size_t(q[2])], m.vertices[std::size_t(q[3])])) {
       tri(q[0], q[1], q[2]);
       tri(q[0], q[2], q[3]);
     } else {
