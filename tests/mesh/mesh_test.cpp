@@ -3,85 +3,25 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
-#include <memory>
 #include <numbers>
 #include <string>
-#include <utility>
+#include <vector>
 
 #include "compiler/driver/driver.hpp"
-#include "compiler/eval/tape_field.hpp"
 #include "compiler/ir/interpreter_field.hpp"
 #include "runtime/mesh/qef.hpp"
+#include "tests/mesh/mesh_checks.hpp"
 
 namespace csg::mesh {
 namespace {
 
-struct Meshed {
-  Mesh mesh;
-  MeshStats stats;
-  render::Region region;
-  double cell[3];
-  std::unique_ptr<render::Field> checker;  // the interpreter, for checks
-};
-
-Meshed mesh_compiled(driver::Compilation& c, int depth) {
-  EXPECT_TRUE(c.ok());
-  const ir::Function* fn = driver::select_scene(c, "main");
-  EXPECT_NE(fn, nullptr);
-  Meshed m;
-  const render::SceneDesc desc = ir::describe_scene(*c.module, *fn);
-  for (int k = 0; k < 3; ++k) {
-    m.region.lo[k] = desc.bounds_lo[k];
-    m.region.hi[k] = desc.bounds_hi[k];
-    m.cell[k] = (desc.bounds_hi[k] - desc.bounds_lo[k]) / double(1 << depth);
-  }
-  auto field = ir::interpreter_field(*c.module, *fn);
-  MeshOptions o;
-  o.depth = depth;
-  o.threads = 2;
-  o.material_count = static_cast<int>(desc.materials.size());
-  m.mesh = mesh_field(*field, m.region, o, &m.stats);
-  m.checker = std::move(field);
-  return m;
-}
-
-Meshed mesh_text(const std::string& text, int depth) {
-  auto c = driver::compile_text("mesh_test.csg", text, {});
-  return mesh_compiled(*c, depth);
-}
-
-Meshed mesh_file(const std::string& path, int depth) {
-  auto c = driver::compile_file(std::string(CSG_SOURCE_DIR) + "/" + path, {});
-  return mesh_compiled(*c, depth);
-}
+using test::expect_closed_manifold;
+using test::Meshed;
+using test::mesh_file;
+using test::mesh_text;
 
 double cell_diagonal(const Meshed& m) {
   return std::sqrt(m.cell[0] * m.cell[0] + m.cell[1] * m.cell[1] + m.cell[2] * m.cell[2]);
-}
-
-// Every directed edge once and its reverse once (each edge used by exactly
-// two triangles, oriented consistently); no triangle of zero area.
-void expect_closed_manifold(const Meshed& m) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  const double min_area = 1e-9 * m.cell[0] * m.cell[1];
-  int degenerate = 0;
-  for (const auto& t : m.mesh.triangles) {
-    for (int k = 0; k < 3; ++k) ++directed[{t[std::size_t(k)], t[std::size_t((k + 1) % 3)]}];
-    const auto &a = m.mesh.vertices[t[0]], &b = m.mesh.vertices[t[1]], &c = m.mesh.vertices[t[2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    if (!(0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > min_area)) ++degenerate;
-  }
-  int bad = 0;
-  for (const auto& [e, count] : directed) {
-    const auto rev = directed.find({e.second, e.first});
-    if (count != 1 || rev == directed.end() || rev->second != 1) ++bad;
-  }
-  EXPECT_GT(m.mesh.triangles.size(), 0u);
-  EXPECT_EQ(bad, 0) << "edges not used exactly once each way";
-  EXPECT_EQ(degenerate, 0);
-  EXPECT_EQ(m.stats.open_edges, 0);
 }
 
 long long euler_characteristic(const Mesh& m) {
@@ -189,20 +129,6 @@ TEST(Mesh, CullingVisitsFarFewerCellsThanTheGrid) {
   EXPECT_GT(m.stats.cells_culled, 0);
   EXPECT_LT(m.stats.cells_evaluated, (1 << 18) / 4);
   EXPECT_LT(m.stats.leaf_cells, 8 * 4 * 64 * 64);  // about the sphere's area in cells, not the volume
-}
-
-// Two sheets through one cell (bretzel, tangle) get a vertex each; a surface
-// the bounds clip (the cylinders run through the box's faces) is closed by
-// caps on the boundary.
-TEST(Mesh, PaperScenesAreClosedManifolds) {
-  for (const char* path : {"examples/paper/fig2_cube_sphere_difference.csg", "examples/paper/fig2_cylinders_union.csg",
-                           "examples/paper/fig3_citrus_heart_union.csg", "examples/paper/fig6c_bretzel_torus_shadows.csg",
-                           "examples/paper/fig7_tangle_sphere.csg", "examples/paper/fig6a_multiple_unions_reflect.csg"})
-    for (int depth : {4, 6}) {
-      SCOPED_TRACE(std::string(path) + " depth " + std::to_string(depth));
-      const Meshed m = mesh_file(path, depth);
-      expect_closed_manifold(m);
-    }
 }
 
 TEST(Mesh, MaterialsFollowTheScene) {
