@@ -2,21 +2,18 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <map>
 #include <utility>
 
 #include "compiler/driver/driver.hpp"
 #include "compiler/ir/interpreter_field.hpp"
+#include "runtime/mesh/quad_split.hpp"
 
 namespace csg::mesh::test {
 namespace {
 
 double area(const Mesh& m, const std::array<std::uint32_t, 3>& t) {
-  const auto &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  return triangle_area(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
 }
 
 Meshed mesh_main(driver::Compilation& c, const std::string& what, int depth) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -10,6 +11,7 @@
 #include "compiler/driver/driver.hpp"
 #include "compiler/ir/interpreter_field.hpp"
 #include "runtime/mesh/qef.hpp"
+#include "runtime/mesh/quad_split.hpp"
 #include "tests/mesh/mesh_checks.hpp"
 
 namespace csg::mesh {
@@ -189,6 +191,20 @@ TEST(Qef, CornerAndPlane) {
   EXPECT_NEAR(y[0], 0.3, 1e-12);
   EXPECT_NEAR(y[1], 0.3, 1e-12);
   EXPECT_NEAR(y[2], 1.0, 1e-12);
+}
+
+// The shorter diagonal, unless its split has a triangle of (near) zero area:
+// q0 q1 q2 on one line makes the short q0-q2 split degenerate, so q1-q3.
+TEST(QuadSplit, ShorterDiagonalUnlessItsTriangleIsDegenerate) {
+  const std::array<double, 3> a{-1, 0, 0}, b{0, -0.5, 0}, c{1, 0, 0}, d{0, 5, 0};
+  EXPECT_TRUE(split_on_first_diagonal(a, b, c, d));  // q0-q2 is shorter, both its triangles fine
+  EXPECT_FALSE(split_on_first_diagonal(b, c, d, a));  // the same quad from q1: q1-q3 is the shorter one
+  const std::array<double, 3> on_line{0, 0, 0};
+  EXPECT_FALSE(split_on_first_diagonal(a, on_line, c, d));
+  EXPECT_TRUE(split_on_first_diagonal(on_line, c, d, a));
+  EXPECT_GT(triangle_area(on_line, c, d), 0);
+  EXPECT_EQ(triangle_area(a, on_line, c), 0);
+  EXPECT_NEAR(triangle_area(a, c, d), 5, 1e-15);
 }
 
 }  // namespace
