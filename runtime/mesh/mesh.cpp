@@ -1,6 +1,7 @@
 #include "runtime/mesh/mesh.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -24,7 +25,8 @@ Ix ix_of(Key key) {
   return {std::uint32_t(key & 0xffff), std::uint32_t(key >> 16 & 0xffff), std::uint32_t(key >> 32 & 0xffff)};
 }
 
-// A Field per thread; work is split into contiguous chunks.
+// A Field per thread; work is split into contiguous chunks (run) or taken
+// item by item (each).
 class Workers {
  public:
   Workers(render::Field& field, unsigned threads) {
@@ -40,12 +42,33 @@ class Workers {
       if (n > 0) fn(*fields_[0], 0, n);
       return;
     }
+    parallel(parts, [&](std::size_t p) { fn(*fields_[p], n * p / parts, n * (p + 1) / parts); });
+  }
+  // fn(field, i) for every i < n, each thread taking the next item in turn.
+  void each(std::size_t n, const std::function<void(render::Field&, std::size_t)>& fn) {
+    std::atomic<std::size_t> next{0};
+    parallel(std::min(fields_.size(), n), [&](std::size_t p) {
+      try {
+        for (std::size_t i; (i = next++) < n;) fn(*fields_[p], i);
+      } catch (...) {
+        next = n;  // the others stop after their current item
+        throw;
+      }
+    });
+  }
+
+ private:
+  void parallel(std::size_t parts, const std::function<void(std::size_t)>& fn) {
+    if (parts <= 1) {
+      if (parts == 1) fn(0);
+      return;
+    }
     std::vector<std::thread> pool;
     std::vector<std::exception_ptr> errors(parts);
     for (std::size_t p = 0; p < parts; ++p)
       pool.emplace_back([&, p] {
         try {
-          fn(*fields_[p], n * p / parts, n * (p + 1) / parts);
+          fn(p);
         } catch (...) {
           errors[p] = std::current_exception();
         }
@@ -55,7 +78,6 @@ class Workers {
       if (e) std::rethrow_exception(e);
   }
 
- private:
   std::vector<render::Field*> fields_;
   std::vector<std::unique_ptr<render::Field>> owned_;
 };
@@ -91,22 +113,37 @@ void eval_points(Workers& w, const std::vector<Vec>& pts, std::vector<double>& o
 
 bool inside(double v) { return v < 0; }  // NaN: outside
 
-// Octree culling: the leaf cells (as keys, sorted) whose enclosure may
-// contain 0. Cells touching the region's boundary are never culled as full:
-// their boundary corners count as outside.
-std::vector<Key> surface_leaves(Workers& w, const Grid& g, const MeshOptions& o, MeshStats& st) {
-  const int depth = o.depth;
-  std::vector<Ix> level{{0, 0, 0}};
-  for (int l = 0; l <= depth; ++l) {
+// A cell of the level whose cells span `span` leaf cells per axis.
+render::Region cell_region(const Grid& g, const Ix& c, std::uint32_t span) {
+  render::Region r{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    r.lo[a] = g.coord(a, c[a] * span);
+    r.hi[a] = g.coord(a, (c[a] + 1) * span);
+  }
+  return r;
+}
+
+void push_children(const Ix& c, std::vector<Ix>& out) {
+  for (std::uint32_t d = 0; d < 8; ++d)
+    out.push_back({2 * c[0] + (d & 1), 2 * c[1] + (d >> 1 & 1), 2 * c[2] + (d >> 2 & 1)});
+}
+
+// Octree culling from `level` (cells of level l, not yet evaluated) down to
+// level `stop`: the cells of `stop` whose enclosure may contain 0. Cells
+// touching the region's boundary are never culled as full: their boundary
+// corners count as outside. `progress`: called after each level.
+std::vector<Ix> cull_levels(Workers& w, const Grid& g, std::vector<Ix> level, int l, int stop, int depth,
+                            MeshStats& st, const MeshOptions* progress = nullptr) {
+  for (; l <= stop; ++l) {
     const std::uint32_t span = 1u << (depth - l);
     std::vector<ia::Interval<double>> enc(level.size());
     w.run(level.size(), [&](render::Field& f, std::size_t b, std::size_t e) {
       std::vector<ia::Interval<double>> x, y, z;
       for (std::size_t i = b; i < e; ++i) {
-        const Ix& c = level[i];
-        x.push_back({g.coord(0, c[0] * span), g.coord(0, (c[0] + 1) * span)});
-        y.push_back({g.coord(1, c[1] * span), g.coord(1, (c[1] + 1) * span)});
-        z.push_back({g.coord(2, c[2] * span), g.coord(2, (c[2] + 1) * span)});
+        const render::Region r = cell_region(g, level[i], span);
+        x.push_back({r.lo[0], r.hi[0]});
+        y.push_back({r.lo[1], r.hi[1]});
+        z.push_back({r.lo[2], r.hi[2]});
       }
       f.boxes({x, y, z}, std::span<ia::Interval<double>>(enc).subspan(b, e - b));
     });
@@ -123,21 +160,13 @@ std::vector<Key> surface_leaves(Workers& w, const Grid& g, const MeshOptions& o,
         ++st.cells_culled;
         continue;
       }
-      if (l == depth) {
-        next.push_back(c);
-        continue;
-      }
-      for (std::uint32_t d = 0; d < 8; ++d)
-        next.push_back({2 * c[0] + (d & 1), 2 * c[1] + (d >> 1 & 1), 2 * c[2] + (d >> 2 & 1)});
+      if (l == stop) next.push_back(c);
+      else push_children(c, next);
     }
     level = std::move(next);
-    if (o.progress) o.progress(l, depth, st.cells_evaluated);
+    if (progress && progress->progress) progress->progress(l, depth, st.cells_evaluated);
   }
-  std::vector<Key> keys;
-  keys.reserve(level.size());
-  for (const Ix& c : level) keys.push_back(key_of(c[0], c[1], c[2]));
-  std::sort(keys.begin(), keys.end());
-  return keys;
+  return level;
 }
 
 std::ptrdiff_t find(const std::vector<Key>& sorted, Key k) {
@@ -165,6 +194,7 @@ std::size_t axis_of_edge(std::size_t e) { return e / 4; }
 // corner (sorted (key, slot) pairs, no lookups afterwards).
 class CornerSigns {
  public:
+  CornerSigns() = default;
   CornerSigns(Workers& w, const Grid& g, const std::vector<Key>& leaves) : values_(leaves.size() * 8), in_(leaves.size() * 8) {
     std::vector<std::pair<Key, std::size_t>> slots;
     slots.reserve(leaves.size() * 8);
@@ -189,6 +219,11 @@ class CornerSigns {
   }
   double value(std::size_t leaf, std::size_t d) const { return values_[leaf * 8 + d]; }
   bool in(std::size_t leaf, std::size_t d) const { return in_[leaf * 8 + d] != 0; }
+  // The corners of `o`'s leaf `leaf`, as this set's next leaf.
+  void append(const CornerSigns& o, std::size_t leaf) {
+    values_.insert(values_.end(), o.values_.begin() + std::ptrdiff_t(leaf * 8), o.values_.begin() + std::ptrdiff_t(leaf * 8 + 8));
+    in_.insert(in_.end(), o.in_.begin() + std::ptrdiff_t(leaf * 8), o.in_.begin() + std::ptrdiff_t(leaf * 8 + 8));
+  }
 
  private:
   std::vector<double> values_;
@@ -280,6 +315,125 @@ Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leav
   return x;
 }
 
+// The surface cells and what the later stages need of them.
+struct SurfaceCells {
+  std::vector<Key> leaves;  // sorted
+  CornerSigns signs;        // per leaf
+  Crossings x;
+  MeshStats st;  // cells evaluated and culled
+};
+
+// The corners and crossings of one group's leaves, sampled with its Field.
+SurfaceCells sample(render::Field& field, const Grid& g, const std::vector<Ix>& cells) {
+  SurfaceCells s;
+  for (const Ix& c : cells) s.leaves.push_back(key_of(c[0], c[1], c[2]));
+  std::sort(s.leaves.begin(), s.leaves.end());
+  Workers one(field, 1);
+  s.signs = CornerSigns(one, g, s.leaves);
+  s.x = find_crossings(one, g, s.leaves, s.signs);
+  return s;
+}
+
+// Below the block level the octree is walked depth first per block, the
+// Field specialized to each cell while the cell spans at least
+// 2^specialize_levels leaf cells per axis (a specialization costs about a
+// box of the whole tape; smaller cells are left to their parent's), carried
+// down. A cell spanning 2^group_levels leaf cells or fewer is a group: the
+// rest of its levels in batches, then its corners and crossings, all with
+// its Field. Live Fields: one per level of the walk per thread.
+class BlockWalk {
+ public:
+  BlockWalk(const Grid& g, const MeshOptions& o) : g_(g), o_(o) {}
+
+  // Block `cell` of level l (evaluated, not culled): its groups, appended.
+  void block(render::Field& parent, const Ix& cell, int l, std::vector<SurfaceCells>& out, MeshStats& st) const {
+    const int below = o_.depth - l;  // levels under the cell
+    std::unique_ptr<render::Field> own;
+    render::Field* f = &parent;
+    if (o_.specialize && below >= o_.specialize_levels) {
+      own = parent.specialize(cell_region(g_, cell, 1u << below));
+      f = own.get();
+    }
+    Workers one(*f, 1);
+    std::vector<Ix> children;
+    if (below > 0) push_children(cell, children);
+    if (below <= o_.group_levels) {
+      std::vector<Ix> leaves = below > 0 ? cull_levels(one, g_, std::move(children), l + 1, o_.depth, o_.depth, st)
+                                         : std::vector<Ix>{cell};
+      if (!leaves.empty()) out.push_back(sample(*f, g_, std::move(leaves)));
+      return;
+    }
+    for (const Ix& c : cull_levels(one, g_, std::move(children), l + 1, l + 1, o_.depth, st)) block(*f, c, l + 1, out, st);
+  }
+
+ private:
+  const Grid& g_;
+  const MeshOptions& o_;
+};
+
+// The groups as one sorted set. An edge on a group's face is found by each
+// group around it, with the same crossing (the Fields agree on the face,
+// bit for bit): kept once.
+SurfaceCells merge(std::vector<SurfaceCells>& parts) {
+  SurfaceCells all;
+  struct Ref {
+    Key key;
+    std::uint32_t part, index;
+    bool operator<(const Ref& o) const { return key < o.key; }
+  };
+  std::vector<Ref> refs;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    for (std::size_t i = 0; i < parts[p].leaves.size(); ++i) refs.push_back({parts[p].leaves[i], std::uint32_t(p), std::uint32_t(i)});
+  }
+  std::sort(refs.begin(), refs.end());
+  for (const Ref& r : refs) {
+    all.leaves.push_back(r.key);
+    all.signs.append(parts[r.part].signs, r.index);
+  }
+  for (auto& p : parts) {
+    p.leaves = {};
+    p.signs = {};
+  }
+  refs.clear();
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (std::size_t i = 0; i < parts[p].x.edges.size(); ++i) refs.push_back({parts[p].x.edges[i], std::uint32_t(p), std::uint32_t(i)});
+  std::sort(refs.begin(), refs.end());
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    if (k > 0 && refs[k].key == refs[k - 1].key) continue;
+    const Crossings& x = parts[refs[k].part].x;
+    all.x.edges.push_back(refs[k].key);
+    all.x.low_in.push_back(x.low_in[refs[k].index]);
+    all.x.planes.push_back(x.planes[refs[k].index]);
+  }
+  return all;
+}
+
+// Levels 0..block_level in whole-level batches over the threads, then the
+// blocks (one per thread at a time).
+SurfaceCells surface_cells(Workers& w, const Grid& g, const MeshOptions& o) {
+  MeshStats top;
+  const int block_level = std::clamp(o.block_level, 0, o.depth);
+  const std::vector<Ix> blocks = cull_levels(w, g, {{0, 0, 0}}, 0, block_level, o.depth, top, &o);
+  std::vector<std::vector<SurfaceCells>> per_block(blocks.size());
+  std::vector<MeshStats> block_stats(blocks.size());
+  const BlockWalk walk(g, o);
+  w.each(blocks.size(), [&](render::Field& f, std::size_t i) {
+    walk.block(f, blocks[i], block_level, per_block[i], block_stats[i]);
+  });
+  std::vector<SurfaceCells> parts;
+  for (auto& b : per_block)
+    for (auto& p : b) parts.push_back(std::move(p));
+  per_block = {};
+  SurfaceCells all = merge(parts);
+  all.st = top;
+  for (const MeshStats& b : block_stats) {
+    all.st.cells_evaluated += b.cells_evaluated;
+    all.st.cells_culled += b.cells_culled;
+  }
+  if (block_level < o.depth && o.progress) o.progress(o.depth, o.depth, all.st.cells_evaluated);
+  return all;
+}
+
 // How far (in cells) a vertex is clamped inside its cell. The four cells
 // around a grid edge lie in four quadrants about it, so their clamped
 // vertices project, across the edge, into four quadrants at least this far
@@ -295,14 +449,15 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   for (std::size_t a = 0; a < 3; ++a)
     if (!(region.hi[a] > region.lo[a]) || !std::isfinite(region.hi[a] - region.lo[a]))
       throw std::invalid_argument("mesh region of zero size");
-  MeshStats st;
   Workers w(field, options.threads);
   const Grid g{region, 1u << options.depth};
-  const std::vector<Key> leaves = surface_leaves(w, g, options, st);
+  SurfaceCells cells = surface_cells(w, g, options);
+  MeshStats st = cells.st;
+  const std::vector<Key>& leaves = cells.leaves;
+  const CornerSigns& signs = cells.signs;
+  const Crossings& x = cells.x;
   st.leaf_cells = static_cast<long long>(leaves.size());
-  const CornerSigns signs(w, g, leaves);
   if (options.progress) options.progress(options.depth + 1, options.depth, st.cells_evaluated);
-  const Crossings x = find_crossings(w, g, leaves, signs);
   if (options.progress) options.progress(options.depth + 2, options.depth, st.cells_evaluated);
 
   // A vertex per surface patch of each leaf: a patch per group of inside

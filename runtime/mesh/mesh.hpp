@@ -25,6 +25,15 @@ struct MeshOptions {
   int depth = 6;         // 2^depth leaf cells per axis, 1..kMaxDepth
   unsigned threads = 1;  // Fields cloned per thread
   int material_count = 1;
+  // Below block_level the octree is walked depth first per block (a thread
+  // per block), the Field specialized to each cell spanning at least
+  // 2^specialize_levels leaf cells per axis; cells spanning 2^group_levels
+  // or fewer sample their corners and crossings with their own Field. The
+  // mesh does not depend on these (docs/mesh.md, "Specialization").
+  bool specialize = true;
+  int block_level = 3;
+  int specialize_levels = 2;
+  int group_levels = 3;
   // Called after each octree level (level, depth, cells so far) and once per
   // later stage (level = depth + 1..3): for a progress line; may be empty.
   std::function<void(int level, int depth, long long cells)> progress;
