@@ -219,11 +219,6 @@ class CornerSigns {
   }
   double value(std::size_t leaf, std::size_t d) const { return values_[leaf * 8 + d]; }
   bool in(std::size_t leaf, std::size_t d) const { return in_[leaf * 8 + d] != 0; }
-  // The corners of `o`'s leaf `leaf`, as this set's next leaf.
-  void append(const CornerSigns& o, std::size_t leaf) {
-    values_.insert(values_.end(), o.values_.begin() + std::ptrdiff_t(leaf * 8), o.values_.begin() + std::ptrdiff_t(leaf * 8 + 8));
-    in_.insert(in_.end(), o.in_.begin() + std::ptrdiff_t(leaf * 8), o.in_.begin() + std::ptrdiff_t(leaf * 8 + 8));
-  }
 
  private:
   std::vector<double> values_;
@@ -315,22 +310,119 @@ Crossings find_crossings(Workers& w, const Grid& g, const std::vector<Key>& leav
   return x;
 }
 
-// The surface cells and what the later stages need of them.
+// How far (in cells) a vertex is clamped inside its cell. The four cells
+// around a grid edge lie in four quadrants about it, so their clamped
+// vertices project, across the edge, into four quadrants at least this far
+// from both planes through it: no line holds all four, and the quad's
+// projected area is at least 4 margin^2 cell faces (docs/mesh.md, "Faces").
+// Small enough that a sharp feature on a cell face moves by < 0.02 cell.
+constexpr double kClampMargin = 1e-2;
+
+
+// A vertex per surface patch of each leaf: a patch per group of inside
+// corners joined by cube edges (so two sheets through one cell get two
+// vertices and the mesh stays manifold). Its QEF point is clamped to the
+// cell shrunk by kClampMargin, so the four vertices of a face's quad lie in
+// four quadrants around its edge, apart from both planes through it.
+// vertex_of: per leaf and cell edge, the vertex of the edge's patch (-1: none).
+// first: per leaf, its first vertex (its vertices are contiguous), and one
+// past the last vertex.
+void leaf_vertices(const Grid& g, const std::vector<Key>& leaves, const CornerSigns& signs, const Crossings& x,
+                   std::vector<Vec>& vertices, std::vector<std::int64_t>& vertex_of, std::vector<std::size_t>& first) {
+  vertex_of.assign(leaves.size() * 12, -1);
+  first.clear();
+  std::vector<Plane> planes;
+  for (std::size_t li = 0; li < leaves.size(); ++li) {
+    first.push_back(vertices.size());
+    const Ix cell = ix_of(leaves[li]);
+    bool in[8];
+    std::size_t group[8];
+    for (std::size_t d = 0; d < 8; ++d) {
+      in[d] = signs.in(li, d);
+      group[d] = d;
+    }
+    auto root = [&](std::size_t d) {
+      while (group[d] != d) d = group[d];
+      return d;
+    };
+    for (const auto& e : kCellEdges)
+      if (in[e[0]] && in[e[1]]) group[root(e[0])] = root(e[1]);
+    std::ptrdiff_t edge_index[12];
+    for (std::size_t e = 0; e < 12; ++e) {
+      const Ix a = corner_of(cell, kCellEdges[e][0]);
+      edge_index[e] = in[kCellEdges[e][0]] != in[kCellEdges[e][1]]
+                          ? find(x.edges, key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)))
+                          : -1;
+    }
+    for (std::size_t r = 0; r < 8; ++r) {
+      if (!in[r] || root(r) != r) continue;
+      planes.clear();
+      for (std::size_t e = 0; e < 12; ++e) {
+        if (edge_index[e] < 0) continue;
+        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
+        if (root(inner) == r) planes.push_back(x.planes[static_cast<std::size_t>(edge_index[e])]);
+      }
+      if (planes.empty()) continue;
+      Vec p = solve_qef(planes);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double lo = g.coord(a, cell[a]), hi = g.coord(a, cell[a] + 1), margin = kClampMargin * (hi - lo);
+        p[a] = std::clamp(p[a], lo + margin, hi - margin);
+      }
+      for (std::size_t e = 0; e < 12; ++e) {
+        if (edge_index[e] < 0) continue;
+        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
+        if (root(inner) == r) vertex_of[li * 12 + e] = static_cast<std::int64_t>(vertices.size());
+      }
+      vertices.push_back(p);
+    }
+  }
+  first.push_back(vertices.size());
+}
+
+// The unit gradient at each vertex (zero where it is not finite).
+std::vector<Vec> unit_normals(render::Field& field, const std::vector<Vec>& vertices) {
+  const std::size_t nv = vertices.size();
+  std::vector<double> px(nv), py(nv), pz(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    px[i] = vertices[i][0];
+    py[i] = vertices[i][1];
+    pz[i] = vertices[i][2];
+  }
+  std::vector<render::FieldGradient<double>> grads(nv);
+  field.gradients({px, py, pz}, grads);
+  std::vector<Vec> normals(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const Vec n{grads[i].dx, grads[i].dy, grads[i].dz};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    normals[i] = std::isfinite(len) && len > 0 ? Vec{n[0] / len, n[1] / len, n[2] / len} : Vec{0, 0, 0};
+  }
+  return normals;
+}
+
+// The surface cells and what the later stages need of them: their vertices
+// (with normals, in leaf order) and the sign-changing edges.
 struct SurfaceCells {
   std::vector<Key> leaves;  // sorted
-  CornerSigns signs;        // per leaf
-  Crossings x;
+  std::vector<std::size_t> first_vertex;  // per leaf, and one past the last
+  std::vector<std::int64_t> vertex_of;    // per leaf and cell edge: a vertex or -1
+  std::vector<Vec> vertices, normals;
+  std::vector<Key> edges;     // Crossings::edges
+  std::vector<char> low_in;   // Crossings::low_in
   MeshStats st;  // cells evaluated and culled
 };
 
-// The corners and crossings of one group's leaves, sampled with its Field.
+// One group's leaves: corners, crossings, vertices and normals, with its Field.
 SurfaceCells sample(render::Field& field, const Grid& g, const std::vector<Ix>& cells) {
   SurfaceCells s;
   for (const Ix& c : cells) s.leaves.push_back(key_of(c[0], c[1], c[2]));
   std::sort(s.leaves.begin(), s.leaves.end());
   Workers one(field, 1);
-  s.signs = CornerSigns(one, g, s.leaves);
-  s.x = find_crossings(one, g, s.leaves, s.signs);
+  const CornerSigns signs(one, g, s.leaves);
+  Crossings x = find_crossings(one, g, s.leaves, signs);
+  leaf_vertices(g, s.leaves, signs, x, s.vertices, s.vertex_of, s.first_vertex);
+  s.normals = unit_normals(field, s.vertices);
+  s.edges = std::move(x.edges);
+  s.low_in = std::move(x.low_in);
   return s;
 }
 
@@ -371,9 +463,8 @@ class BlockWalk {
   const MeshOptions& o_;
 };
 
-// The groups as one sorted set. An edge on a group's face is found by each
-// group around it, with the same crossing (the Fields agree on the face,
-// bit for bit): kept once.
+// The groups as one sorted set, vertices in leaf order. An edge on a
+// group's face is found by each group around it: kept once.
 SurfaceCells merge(std::vector<SurfaceCells>& parts) {
   SurfaceCells all;
   struct Ref {
@@ -382,28 +473,37 @@ SurfaceCells merge(std::vector<SurfaceCells>& parts) {
     bool operator<(const Ref& o) const { return key < o.key; }
   };
   std::vector<Ref> refs;
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    for (std::size_t i = 0; i < parts[p].leaves.size(); ++i) refs.push_back({parts[p].leaves[i], std::uint32_t(p), std::uint32_t(i)});
-  }
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    for (std::size_t i = 0; i < parts[p].leaves.size(); ++i)
+      refs.push_back({parts[p].leaves[i], std::uint32_t(p), std::uint32_t(i)});
   std::sort(refs.begin(), refs.end());
+  all.vertex_of.reserve(refs.size() * 12);
   for (const Ref& r : refs) {
+    const SurfaceCells& p = parts[r.part];
+    const std::size_t b = p.first_vertex[r.index], e = p.first_vertex[r.index + 1];
+    const auto shift = std::int64_t(all.vertices.size()) - std::int64_t(b);
     all.leaves.push_back(r.key);
-    all.signs.append(parts[r.part].signs, r.index);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const std::int64_t v = p.vertex_of[r.index * 12 + k];
+      all.vertex_of.push_back(v < 0 ? v : v + shift);
+    }
+    all.vertices.insert(all.vertices.end(), p.vertices.begin() + std::ptrdiff_t(b), p.vertices.begin() + std::ptrdiff_t(e));
+    all.normals.insert(all.normals.end(), p.normals.begin() + std::ptrdiff_t(b), p.normals.begin() + std::ptrdiff_t(e));
   }
   for (auto& p : parts) {
     p.leaves = {};
-    p.signs = {};
+    p.vertex_of = {};
+    p.vertices = {};
+    p.normals = {};
   }
   refs.clear();
   for (std::size_t p = 0; p < parts.size(); ++p)
-    for (std::size_t i = 0; i < parts[p].x.edges.size(); ++i) refs.push_back({parts[p].x.edges[i], std::uint32_t(p), std::uint32_t(i)});
+    for (std::size_t i = 0; i < parts[p].edges.size(); ++i) refs.push_back({parts[p].edges[i], std::uint32_t(p), std::uint32_t(i)});
   std::sort(refs.begin(), refs.end());
   for (std::size_t k = 0; k < refs.size(); ++k) {
     if (k > 0 && refs[k].key == refs[k - 1].key) continue;
-    const Crossings& x = parts[refs[k].part].x;
-    all.x.edges.push_back(refs[k].key);
-    all.x.low_in.push_back(x.low_in[refs[k].index]);
-    all.x.planes.push_back(x.planes[refs[k].index]);
+    all.edges.push_back(refs[k].key);
+    all.low_in.push_back(parts[refs[k].part].low_in[refs[k].index]);
   }
   return all;
 }
@@ -434,14 +534,6 @@ SurfaceCells surface_cells(Workers& w, const Grid& g, const MeshOptions& o) {
   return all;
 }
 
-// How far (in cells) a vertex is clamped inside its cell. The four cells
-// around a grid edge lie in four quadrants about it, so their clamped
-// vertices project, across the edge, into four quadrants at least this far
-// from both planes through it: no line holds all four, and the quad's
-// projected area is at least 4 margin^2 cell faces (docs/mesh.md, "Faces").
-// Small enough that a sharp feature on a cell face moves by < 0.02 cell.
-constexpr double kClampMargin = 1e-2;
-
 }  // namespace
 
 Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOptions& options, MeshStats* stats) {
@@ -454,69 +546,20 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   SurfaceCells cells = surface_cells(w, g, options);
   MeshStats st = cells.st;
   const std::vector<Key>& leaves = cells.leaves;
-  const CornerSigns& signs = cells.signs;
-  const Crossings& x = cells.x;
   st.leaf_cells = static_cast<long long>(leaves.size());
   if (options.progress) options.progress(options.depth + 1, options.depth, st.cells_evaluated);
   if (options.progress) options.progress(options.depth + 2, options.depth, st.cells_evaluated);
 
-  // A vertex per surface patch of each leaf: a patch per group of inside
-  // corners joined by cube edges (so two sheets through one cell get two
-  // vertices and the mesh stays manifold). Its QEF point is clamped to the
-  // cell shrunk by kClampMargin, so the four vertices of a face's quad lie in
-  // four quadrants around its edge, apart from both planes through it.
   Mesh m;
-  std::vector<std::int64_t> vertex_of(leaves.size() * 12, -1);  // per leaf and cell edge
-  std::vector<Plane> planes;
-  for (std::size_t li = 0; li < leaves.size(); ++li) {
-    const Ix cell = ix_of(leaves[li]);
-    bool in[8];
-    std::size_t group[8];
-    for (std::size_t d = 0; d < 8; ++d) {
-      in[d] = signs.in(li, d);
-      group[d] = d;
-    }
-    auto root = [&](std::size_t d) {
-      while (group[d] != d) d = group[d];
-      return d;
-    };
-    for (const auto& e : kCellEdges)
-      if (in[e[0]] && in[e[1]]) group[root(e[0])] = root(e[1]);
-    std::ptrdiff_t edge_index[12];
-    for (std::size_t e = 0; e < 12; ++e) {
-      const Ix a = corner_of(cell, kCellEdges[e][0]);
-      edge_index[e] = in[kCellEdges[e][0]] != in[kCellEdges[e][1]]
-                          ? find(x.edges, key_of(a[0], a[1], a[2]) * 3 + Key(axis_of_edge(e)))
-                          : -1;
-    }
-    for (std::size_t r = 0; r < 8; ++r) {
-      if (!in[r] || root(r) != r) continue;
-      planes.clear();
-      for (std::size_t e = 0; e < 12; ++e) {
-        if (edge_index[e] < 0) continue;
-        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
-        if (root(inner) == r) planes.push_back(x.planes[static_cast<std::size_t>(edge_index[e])]);
-      }
-      if (planes.empty()) continue;
-      Vec p = solve_qef(planes);
-      for (std::size_t a = 0; a < 3; ++a) {
-        const double lo = g.coord(a, cell[a]), hi = g.coord(a, cell[a] + 1), margin = kClampMargin * (hi - lo);
-        p[a] = std::clamp(p[a], lo + margin, hi - margin);
-      }
-      for (std::size_t e = 0; e < 12; ++e) {
-        if (edge_index[e] < 0) continue;
-        const std::size_t inner = in[kCellEdges[e][0]] ? kCellEdges[e][0] : kCellEdges[e][1];
-        if (root(inner) == r) vertex_of[li * 12 + e] = static_cast<std::int64_t>(m.vertices.size());
-      }
-      m.vertices.push_back(p);
-    }
-  }
+  std::swap(m.vertices, cells.vertices);
+  std::swap(m.normals, cells.normals);
+  const std::vector<std::int64_t>& vertex_of = cells.vertex_of;
 
   // A quad per sign-changing edge, from the four leaves around it, facing
   // from the inside end toward the outside end.
   const int db[4] = {-1, 0, 0, -1}, dc[4] = {-1, -1, 0, 0};
-  for (std::size_t ei = 0; ei < x.edges.size(); ++ei) {
-    const Key ek = x.edges[ei];
+  for (std::size_t ei = 0; ei < cells.edges.size(); ++ei) {
+    const Key ek = cells.edges[ei];
     const std::size_t a = std::size_t(ek % 3), b = (a + 1) % 3, c = (a + 2) % 3;
     const Ix p = ix_of(ek / 3);
     std::int64_t q[4];
@@ -541,7 +584,7 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
       ++st.open_edges;
       continue;
     }
-    if (!x.low_in[ei]) {
+    if (!cells.low_in[ei]) {
       std::swap(q[1], q[3]);
     }
     auto tri = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
@@ -557,26 +600,11 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
     }
   }
 
-  // Normals from the gradient at each vertex; materials at each triangle's centroid.
-  const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
-  std::vector<render::FieldGradient<double>> grads(nv);
-  w.run(nv, [&](render::Field& f, std::size_t b, std::size_t e) {
-    std::vector<double> px, py, pz;
-    for (std::size_t i = b; i < e; ++i) {
-      px.push_back(m.vertices[i][0]);
-      py.push_back(m.vertices[i][1]);
-      pz.push_back(m.vertices[i][2]);
-    }
-    f.gradients({px, py, pz}, std::span<render::FieldGradient<double>>(grads).subspan(b, e - b));
-  });
-  m.normals.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i) {
-    Vec n{grads[i].dx, grads[i].dy, grads[i].dz};
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    m.normals[i] = std::isfinite(len) && len > 0 ? Vec{n[0] / len, n[1] / len, n[2] / len} : Vec{0, 0, 0};
-  }
+  // Materials at each triangle's centroid.
+  const std::size_t nt = m.triangles.size();
   std::vector<double> mat(nt);
-  w.run(nt, [&](render::Field& f, std::size_t b, std::size_t e) {
+  // With one material every result maps to 0: nothing to evaluate.
+  if (options.material_count > 1) w.run(nt, [&](render::Field& f, std::size_t b, std::size_t e) {
     std::vector<double> px, py, pz;
     for (std::size_t i = b; i < e; ++i) {
       Vec s{0, 0, 0};
