@@ -80,7 +80,7 @@ TEST_P(SpecializedMesh, IsTheMeshWithoutSpecialization) {
   ASSERT_GT(plain.triangles.size(), 0u);
   EXPECT_EQ(count, 0);
   o.specialize = true;
-  const int settings[][3] = {{3, 2, 3}, {1, 1, 1}, {2, 1, 2}, {0, 3, 0}};
+  const int settings[][3] = {{2, 2, 3}, {1, 1, 1}, {2, 1, 2}, {0, 3, 0}};
   for (const auto& s : settings) {
     SCOPED_TRACE("block level " + std::to_string(s[0]) + ", specialize levels " + std::to_string(s[1]) +
                  ", group levels " + std::to_string(s[2]));
