@@ -73,7 +73,7 @@ class BlockWalk {
     Workers one(*f, 1);
     std::vector<Ix> children;
     if (below > 0) push_children(cell, children);
-    if (below <= o_.group_levels) {
+    if (below <= std::max(0, o_.group_levels)) {  // a leaf is always a group
       std::vector<Ix> leaves = below > 0 ? cull_levels(one, g_, std::move(children), l + 1, o_.depth, o_.depth, st)
                                          : std::vector<Ix>{cell};
       if (!leaves.empty()) out.push_back(sample(*f, g_, std::move(leaves)));
