@@ -23,8 +23,7 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
   MeshStats st = cells.st;
   const std::vector<Key>& leaves = cells.leaves;
   st.leaf_cells = static_cast<long long>(leaves.size());
-  if (options.progress) options.progress(options.depth + 1, options.depth, st.cells_evaluated);
-  if (options.progress) options.progress(options.depth + 2, options.depth, st.cells_evaluated);
+  if (options.progress) options.progress(options.depth + 1, options.depth, st.cells_evaluated);  // faces next
 
   Mesh m;
   std::swap(m.vertices, cells.vertices);
@@ -76,6 +75,7 @@ Mesh mesh_field(render::Field& field, const render::Region& region, const MeshOp
     }
   }
 
+  if (options.progress) options.progress(options.depth + 2, options.depth, st.cells_evaluated);  // materials next
   // Materials at each triangle's centroid.
   const std::size_t nt = m.triangles.size();
   std::vector<double> mat(nt);

@@ -28,14 +28,16 @@ struct MeshOptions {
   // Below block_level the octree is walked depth first per block (a thread
   // per block), the Field specialized to each cell spanning at least
   // 2^specialize_levels leaf cells per axis; cells spanning 2^group_levels
-  // or fewer sample their corners and crossings with their own Field. The
+  // or fewer sample their corners, crossings, vertices and normals with
+  // their own Field. The
   // mesh does not depend on these (docs/mesh.md, "Specialization").
   bool specialize = true;
   int block_level = 3;
   int specialize_levels = 2;
   int group_levels = 3;
-  // Called after each octree level (level, depth, cells so far) and once per
-  // later stage (level = depth + 1..3): for a progress line; may be empty.
+  // Called after each octree level down to block_level (level, depth, cells
+  // so far), at level depth once every block is walked, and once per later
+  // stage (level = depth + 1..2): for a progress line; may be empty.
   std::function<void(int level, int depth, long long cells)> progress;
 };
 

@@ -77,7 +77,7 @@ int run_mesh(MeshArgs a) {
       if (level <= depth)
         std::cerr << "octree level " << level << "/" << depth << ", " << cells << " cells evaluated";
       else
-        std::cerr << (level == depth + 1 ? "edge crossings" : "vertices and faces") << "                  ";
+        std::cerr << (level == depth + 1 ? "faces" : "materials") << "                  ";
       std::cerr << ", " << s << " s   " << std::flush;
     };
   auto field = make_field(job);
