@@ -2,9 +2,9 @@
 // lane by lane, bit-exactly (same formulas, same operand order, same
 // nextUp/nextDown). AVX2 when __AVX2__ is defined, else a scalar-array
 // fallback; CSG_IA_SIMD_SCALAR forces the fallback. + - * / sqr sqrt abs min
-// max clamp floor ceil trunc sign fract mod pown hull intersect, comparisons
-// and select run vectorized; the libm-based functions (exp log sin cos tan
-// atan2 pow cbrt ...) call the scalar Intervalf code per lane.
+// max clamp floor ceil trunc sign fract mod pown exp log sin cos hull
+// intersect, comparisons and select run vectorized; the other libm-based
+// functions (tan atan2 pow cbrt ...) call the scalar Intervalf code per lane.
 #pragma once
 
 #include "csg/interval.hpp"

@@ -107,7 +107,8 @@ TEST(Properties, InclusionMonotoneF32) { check_monotone<float>(7002); }
 
 // Float vs double on float-exact inputs. Let N = outward float rounding of
 // the double result. Functions computed through the double core give exactly
-// N; single-rounding ops (+ - * / recip sqr sqrt) give N widened by at most
+// N; exp, log, sin, cos (float: poly_elementary.hpp, double: libm) give N
+// within one float step per bound; single-rounding ops (+ - * / recip sqr sqrt) give N widened by at most
 // one float step per bound; exact ops give the double result itself; mod
 // (several roundings, a floor) only shares the true set with it.
 TEST(Properties, FloatAgreesWithDouble) {
@@ -115,9 +116,11 @@ TEST(Properties, FloatAgreesWithDouble) {
   const auto ds = all_ops<double>();
   ASSERT_EQ(fs.size(), ds.size());
   const std::vector<std::string> one_step = {"add", "sub", "mul", "div", "recip", "sqr", "sqrt", "fract", "mod"};
+  const std::vector<std::string> poly_ops = {"exp", "log", "sin", "cos"};  // poly_elementary.hpp in float
   for (std::size_t k = 0; k < fs.size(); ++k) {
     const std::string& name = fs[k].first;
     const bool loose = std::find(one_step.begin(), one_step.end(), name) != one_step.end();
+    const bool poly = std::find(poly_ops.begin(), poly_ops.end(), name) != poly_ops.end();
     Gen<float> g(9000 + k);
     int bad = 0;
     for (int i = 0; i < 5000; ++i) {
@@ -126,7 +129,11 @@ TEST(Properties, FloatAgreesWithDouble) {
       const I<double> rd = ds[k].second({x.lo, x.hi}, {y.lo, y.hi});
       const I<float> n = rd.is_empty() ? I<float>::empty() : I<float>{ia::float_down(rd.lo), ia::float_up(rd.hi)};
       bool ok;
-      if (!loose) {
+      if (poly) {  // own polynomials in float, widened libm in double: one float step apart at most
+        ok = n.is_empty() ? rf.is_empty()
+                          : (!rf.is_empty() && rf.lo >= ia::next_down(n.lo) && rf.lo <= ia::next_up(n.lo) &&
+                             rf.hi >= ia::next_down(n.hi) && rf.hi <= ia::next_up(n.hi));
+      } else if (!loose) {
         ok = n.is_empty() ? rf.is_empty() : (rf.lo == n.lo && rf.hi == n.hi);
       } else if (name == "mod") {  // several roundings: only "both enclose one set" holds
         ok = (rf.is_empty() && n.is_empty()) || !ia::intersect(rf, n).is_empty();

@@ -3,14 +3,18 @@
 // Built twice: with -mavx2 (AVX2 backend) and with CSG_IA_SIMD_SCALAR.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "csg/interval/simd_blend.hpp"
 #include "csg/interval_simd.hpp"
 #include "ia_test_support.hpp"
+#include "ia_vector_rows.hpp"
 
 namespace {
 
@@ -129,6 +133,85 @@ TEST(Simd, ComparisonsAndSelectAgree) {
                            ia::tri_or(ia::gt(xs[i], ys[i]), ia::eq(xs[i], ys[i]))};
       for (int k = 0; k < 8; ++k) bad += c[k].lane(i) != w[k];
       bad += !same_bits(s.lane(i), ia::select(w[0], xs[i], ys[i]));
+    }
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+// exp, log, sin, cos (poly_elementary.hpp) in their regimes: ends near
+// k pi/2, both sides of sin/cos's reduction limit (2^20, beyond it the libm
+// path per lane, mixed with reduced lanes), exp's clamps, log near 1 and 0.
+Intervalf elementary_input(ia_test::Gen<float>& g) {
+  const double sgn = g.pick(2) != 0 ? 1.0 : -1.0;
+  double a = 0;
+  switch (g.pick(6)) {
+    case 0: a = 1.5707963267948966 * static_cast<double>(g.pick(1000)); break;
+    case 1: a = std::ldexp(1.0, 20) * (1.0 + (g.uni() - 0.5) * 1e-5); break;
+    case 2: a = std::ldexp(1.0, 20 + g.pick(100)) * (1.0 + g.uni()); break;
+    case 3: a = -120.0 + 230.0 * g.uni(); break;
+    case 4: a = 1.0 + (g.uni() - 0.5) * std::ldexp(1.0, -g.pick(30)); break;
+    default: a = std::ldexp(g.uni(), -g.pick(150)); break;
+  }
+  const float lo = static_cast<float>(sgn * a);
+  const float hi = g.pick(3) == 0 ? lo : ia::step(lo, g.pick(20));
+  return Intervalf::of(lo, hi);
+}
+
+TEST(Simd, ElementaryAgreeAcrossRegimes) {
+  ia_test::Gen<float> g(9191);
+  const char* names[] = {"exp", "log", "sin", "cos"};
+  int bad[4] = {};
+  for (int batch = 0; batch < 20000; ++batch) {
+    Intervalf xs[8];
+    float xl[8], xh[8];
+    for (int i = 0; i < 8; ++i) {
+      xs[i] = g.pick(8) == 0 ? lane_input(g) : elementary_input(g);
+      xl[i] = xs[i].lo;
+      xh[i] = xs[i].hi;
+    }
+    const Interval8f x = Interval8f::load(xl, xh);
+    const Interval8f r[4] = {ia::exp(x), ia::log(x), ia::sin(x), ia::cos(x)};
+    for (int i = 0; i < 8; ++i) {
+      const Intervalf w[4] = {ia::exp(xs[i]), ia::log(xs[i]), ia::sin(xs[i]), ia::cos(xs[i])};
+      for (int f = 0; f < 4; ++f)
+        if (!same_bits(r[f].lane(i), w[f]) && bad[f]++ < 3)
+          ADD_FAILURE() << names[f] << " lane " << i << " x=" << str(xs[i]) << " simd " << str(r[f].lane(i))
+                        << " scalar " << str(w[f]);
+    }
+  }
+  for (int f = 0; f < 4; ++f) EXPECT_EQ(bad[f], 0) << names[f];
+}
+
+// The binary32 IEEE 1788 rows of exp, log, sin, cos through Interval8f: each
+// row in every lane position (beside the other rows), contained, and equal to
+// Intervalf's result.
+TEST(Simd, Ieee1788Binary32ElementaryRows) {
+  std::ifstream in(std::string(CSG_IA_VECTORS_DIR) + "/binary32.tsv");
+  ASSERT_TRUE(in.good()) << "the vendored tests/data/ia-vectors are missing";
+  std::vector<std::pair<std::string, std::pair<Intervalf, Intervalf>>> rows;  // op, (x, out)
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> col = ia_test::columns(line);
+    if (col.empty() || (col[0] != "exp" && col[0] != "log" && col[0] != "sin" && col[0] != "cos")) continue;
+    std::vector<ia_test::Arg> args;
+    ia_test::Arg out;
+    ASSERT_TRUE(ia_test::parse_row(col, args, out)) << line;
+    rows.push_back({col[0], {ia_test::to_interval<float>(args[0]), ia_test::to_interval<float>(out)}});
+  }
+  ASSERT_GE(rows.size(), 40u);
+  int bad = 0;
+  for (std::size_t first = 0; first < rows.size(); ++first) {
+    Interval8f x = Interval8f::empty();
+    for (int i = 0; i < 8; ++i) x.set_lane(i, rows[(first + static_cast<std::size_t>(i)) % rows.size()].second.first);
+    const Interval8f r[4] = {ia::exp(x), ia::log(x), ia::sin(x), ia::cos(x)};
+    for (int i = 0; i < 8; ++i) {
+      const auto& row = rows[(first + static_cast<std::size_t>(i)) % rows.size()];
+      const int f = row.first == "exp" ? 0 : row.first == "log" ? 1 : row.first == "sin" ? 2 : 3;
+      const Intervalf xi = row.second.first, want = row.second.second, got = r[f].lane(i);
+      const Intervalf sca = f == 0 ? ia::exp(xi) : f == 1 ? ia::log(xi) : f == 2 ? ia::sin(xi) : ia::cos(xi);
+      if ((!ia::subset(want, got) || !same_bits(got, sca)) && bad++ < 3)
+        ADD_FAILURE() << row.first << " " << str(xi) << ": lanes " << str(got) << " scalar " << str(sca) << " want "
+                      << str(want);
     }
   }
   EXPECT_EQ(bad, 0);

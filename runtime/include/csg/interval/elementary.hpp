@@ -3,11 +3,15 @@
 // Every bound is computed in double and, for float intervals, converted
 // outward (float_down/float_up): the float result is then the tightest float
 // enclosure of a rigorous double one, and SIMD lanes can reuse it bit-exactly.
+// Double intervals call libm (widened); float exp, log, sin, cos use
+// poly_elementary.hpp, which Interval8f instantiates on 8 lanes.
 #pragma once
 
 #include <cmath>
 
 #include "csg/interval/core.hpp"
+#include "csg/interval/poly_elementary.hpp"
+#include "csg/interval/pown.hpp"
 
 // libm is not correctly rounded; each libm result is widened by this many
 // double ulps. glibc documents <= 1-2 ulps for these functions on x86_64
@@ -25,56 +29,11 @@ namespace detail {
 constexpr int kLibmUlps = CSG_IA_LIBM_ULPS;
 constexpr double kInfD = std::numeric_limits<double>::infinity();
 
-// Interval<T> from rigorous double bounds.
-template <class T> inline Interval<T> narrow(double lo, double hi) noexcept {
-  if constexpr (std::is_same_v<T, double>) {
-    return {lo, hi};
-  } else {
-    return {float_down(lo), float_up(hi)};
-  }
-}
-template <class T> inline Interval<T> narrow(Intervald x) noexcept {
-  return x.is_empty() ? Interval<T>::empty() : narrow<T>(x.lo, x.hi);
-}
 inline double clampd(double v, double lo, double hi) noexcept { return fmin2(fmax2(v, lo), hi); }
 
 // libm result r widened by n ulps, unless `exact` (a mathematically exact case).
 inline double lm_down(double r, bool exact, int n = kLibmUlps) noexcept { return exact ? r : step(r, -n); }
 inline double lm_up(double r, bool exact, int n = kLibmUlps) noexcept { return exact ? r : step(r, n); }
-
-// Enclosure [lo, hi] of x^n for x >= 0, n >= 1: square-and-multiply with each
-// product rounded to nearest and then stepped outward, so each chain is a
-// rigorous one-sided bound (relative error about (n-1) ulps, no dependency
-// problem). Overflow saturates at +inf / max, underflow at 0 / denorm_min.
-inline double pow_chain(double x, unsigned long n, bool up) noexcept {
-  if (x == 0.0 || x == 1.0 || std::isinf(x)) return x;  // exact
-  double acc = 1.0, base = x;
-  bool have = false;
-  for (;;) {
-    if (n & 1UL) {
-      if (!have) {
-        acc = base;
-        have = true;
-      } else {
-        acc = up ? next_up(acc * base) : fmax2(next_down(acc * base), 0.0);
-      }
-    }
-    n >>= 1;
-    if (n == 0) return acc;
-    base = up ? next_up(base * base) : fmax2(next_down(base * base), 0.0);
-  }
-}
-
-inline Intervald pown_pos(Intervald x, unsigned long n) noexcept {
-  const bool odd = (n & 1UL) != 0;
-  if (x.lo >= 0.0) return {pow_chain(x.lo, n, false), pow_chain(x.hi, n, true)};
-  if (x.hi <= 0.0) {
-    if (odd) return {-pow_chain(-x.lo, n, true), -pow_chain(-x.hi, n, false)};
-    return {pow_chain(-x.hi, n, false), pow_chain(-x.lo, n, true)};
-  }
-  if (odd) return {-pow_chain(-x.lo, n, true), pow_chain(x.hi, n, true)};
-  return {0.0, pow_chain(x.mag(), n, true)};
-}
 
 // Exact cases and known ranges (exp >= 1 on x >= 0, ...) are applied after
 // widening: they keep signs right and make results monotone across x = 0.
@@ -101,28 +60,21 @@ inline Intervald cbrt_d(Intervald x) noexcept {
           lm_up(std::cbrt(x.hi), exact(x.hi), CSG_IA_CBRT_ULPS)};
 }
 
-// Quarter-period indices t = x * 2/pi enclosed outward: every critical point
-// k*pi/2 inside [a, b] has an integer k in [k0, k1] (more may be reported
-// when rounding is coarse, which only widens the result). Huge arguments make
-// k1 - k0 large, so callers fall back to the full range: no exact argument
-// reduction is needed for soundness.
+// Quarter-period indices (pm::quarters): every critical point k*pi/2 inside
+// [a, b] has an integer k in [k0, k1]; huge arguments make k1 - k0 large, so
+// callers fall back to the full range: no exact argument reduction is needed
+// for soundness.
 struct Quarters {
   double k0, k1;
   bool wide;  // four or more quarter periods: full range
 };
 inline Quarters quarters(double a, double b) noexcept {
-  constexpr double c = 0.63661977236758134308;  // 2/pi rounded to nearest
-  const double clo = next_down(c), chi = next_up(c);
-  const double tlo = next_down(a * (a >= 0.0 ? clo : chi));
-  const double thi = next_up(b * (b >= 0.0 ? chi : clo));
-  const double k0 = std::ceil(tlo), k1 = std::floor(thi);
-  return {k0, k1, !(k1 - k0 < 4.0)};
+  Quarters q{};
+  q.wide = pm::quarters(a, b, q.k0, q.k1).v;
+  return q;
 }
 // k mod 4 in 0..3 for an integer-valued double |k| < 2^53.
-inline int mod4(double k) noexcept {
-  const int m = static_cast<int>(std::fmod(k, 4.0));
-  return m < 0 ? m + 4 : m;
-}
+inline int mod4(double k) noexcept { return static_cast<int>(pm::mod4(k)); }
 
 // sin (phase 0) or cos (phase 1): cos(x) = sin(x + pi/2) is applied to the
 // critical-point index only, never to the argument.
@@ -303,17 +255,6 @@ inline Intervald log10_d(Intervald x) noexcept {
 
 }  // namespace detail
 
-// x^n for integer n; pown(X, 0) = [1, 1] (also for X holding 0).
-template <class T> inline Interval<T> pown(Interval<T> x, long n) noexcept {
-  if (x.is_empty()) return x;
-  if (n == 0) return {T(1), T(1)};
-  if (n == 1) return x;
-  const Intervald xd{static_cast<double>(x.lo), static_cast<double>(x.hi)};
-  const unsigned long m = n < 0 ? 0UL - static_cast<unsigned long>(n) : static_cast<unsigned long>(n);
-  const Intervald p = detail::pown_pos(xd, m);
-  return detail::narrow<T>(n > 0 ? p : recip(p));
-}
-
 template <class T> inline Interval<T> pow(Interval<T> x, Interval<T> y) noexcept {
   if (x.is_empty() || y.is_empty()) return Interval<T>::empty();
   const Intervald xd{static_cast<double>(x.lo), static_cast<double>(x.hi)};
@@ -326,8 +267,6 @@ template <class T> inline Interval<T> pow(Interval<T> x, Interval<T> y) noexcept
     if (x.is_empty()) return x;                                                          \
     return detail::narrow<T>(core(Intervald{static_cast<double>(x.lo), static_cast<double>(x.hi)})); \
   }
-CSG_IA_UNARY_VIA_DOUBLE(exp, detail::exp_d)
-CSG_IA_UNARY_VIA_DOUBLE(log, detail::log_d)
 CSG_IA_UNARY_VIA_DOUBLE(cbrt, detail::cbrt_d)
 CSG_IA_UNARY_VIA_DOUBLE(tan, detail::tan_d)
 CSG_IA_UNARY_VIA_DOUBLE(asin, detail::asin_d)
@@ -339,14 +278,48 @@ CSG_IA_UNARY_VIA_DOUBLE(tanh, detail::tanh_d)
 CSG_IA_UNARY_VIA_DOUBLE(log10, detail::log10_d)
 #undef CSG_IA_UNARY_VIA_DOUBLE
 
-template <class T> inline Interval<T> sin(Interval<T> x) noexcept {
-  if (x.is_empty()) return x;
-  return detail::narrow<T>(detail::sincos_d({static_cast<double>(x.lo), static_cast<double>(x.hi)}, 0));
+// exp, log, sin, cos: Intervald through libm (widened), Intervalf through
+// poly_elementary.hpp's one implementation that Interval8f shares (bit-equal).
+namespace detail {
+inline Intervalf narrow_pm(pm::Pair<double> r) noexcept { return {float_down(r.lo), float_up(r.hi)}; }
+inline void sincos_libm(double lo, double hi, pm::M1 use, int phase, double& rlo, double& rhi) noexcept {
+  if (!use.v) return;
+  const Intervald r = sincos_d({lo, hi}, phase);
+  rlo = r.lo, rhi = r.hi;
 }
-template <class T> inline Interval<T> cos(Interval<T> x) noexcept {
+template <class T> inline Interval<T> sincos(Interval<T> x, int phase) noexcept {
   if (x.is_empty()) return x;
-  return detail::narrow<T>(detail::sincos_d({static_cast<double>(x.lo), static_cast<double>(x.hi)}, 1));
+  if constexpr (std::is_same_v<T, float>) {
+    const auto libm = [phase](double lo, double hi, pm::M1 use, double& rlo, double& rhi) {
+      sincos_libm(lo, hi, use, phase, rlo, rhi);
+    };
+    return narrow_pm(pm::sincos_iv(static_cast<double>(x.lo), static_cast<double>(x.hi), phase, libm));
+  } else {
+    return sincos_d(x, phase);
+  }
 }
+}  // namespace detail
+
+template <class T> inline Interval<T> exp(Interval<T> x) noexcept {
+  if (x.is_empty()) return x;
+  if constexpr (std::is_same_v<T, float>) {
+    return detail::narrow_pm(pm::exp_iv(static_cast<double>(x.lo), static_cast<double>(x.hi)));
+  } else {
+    return detail::exp_d(x);
+  }
+}
+template <class T> inline Interval<T> log(Interval<T> x) noexcept {
+  if (x.is_empty()) return x;
+  if constexpr (std::is_same_v<T, float>) {
+    pm::M1 empty{};
+    const pm::Pair<double> r = pm::log_iv(static_cast<double>(x.lo), static_cast<double>(x.hi), empty);
+    return empty.v ? Intervalf::empty() : detail::narrow_pm(r);
+  } else {
+    return detail::log_d(x);
+  }
+}
+template <class T> inline Interval<T> sin(Interval<T> x) noexcept { return detail::sincos(x, 0); }
+template <class T> inline Interval<T> cos(Interval<T> x) noexcept { return detail::sincos(x, 1); }
 
 template <class T> inline Interval<T> atan2(Interval<T> y, Interval<T> x) noexcept {
   if (x.is_empty() || y.is_empty()) return Interval<T>::empty();

@@ -221,6 +221,9 @@ inline F8 sign_of(F8 v) noexcept {
 }
 }  // namespace detail8
 
+inline Interval8f trunc(Interval8f x) noexcept {
+  return detail8::keep_empty(x, {lanes::trunc(x.lo), lanes::trunc(x.hi)});
+}
 inline Interval8f sign(Interval8f x) noexcept {
   return detail8::keep_empty(x, {detail8::sign_of(x.lo), detail8::sign_of(x.hi)});
 }

@@ -5,6 +5,7 @@
 // fp.hpp (fmin2/fmax2 operand order, step by keys), lane by lane.
 #pragma once
 
+#include "csg/interval/poly_ops.hpp"
 #include "csg/interval/simd_lanes.hpp"
 
 namespace csg::ia::lanes {
@@ -99,6 +100,45 @@ inline __m256d down_nonneg4(__m256d x) noexcept {
 inline D8 next_up_nonneg(D8 x) noexcept { return {detail_d::up_nonneg4(x.a), detail_d::up_nonneg4(x.b)}; }
 inline D8 next_down_nonneg(D8 x) noexcept { return {detail_d::down_nonneg4(x.a), detail_d::down_nonneg4(x.b)}; }
 
+// The rest of poly_ops.hpp's lane operations (poly_elementary.hpp's templates).
+inline D8 like(D8, double c) noexcept { return set1d(c); }
+inline D8 add(D8 x, D8 y) noexcept { return {_mm256_add_pd(x.a, y.a), _mm256_add_pd(x.b, y.b)}; }
+inline D8 sub(D8 x, D8 y) noexcept { return {_mm256_sub_pd(x.a, y.a), _mm256_sub_pd(x.b, y.b)}; }
+inline D8 abs(D8 x) noexcept {
+  const __m256d s = _mm256_set1_pd(-0.0);
+  return {_mm256_andnot_pd(s, x.a), _mm256_andnot_pd(s, x.b)};
+}
+inline D8 floor(D8 x) noexcept { return {_mm256_floor_pd(x.a), _mm256_floor_pd(x.b)}; }
+inline D8 ceil(D8 x) noexcept { return {_mm256_ceil_pd(x.a), _mm256_ceil_pd(x.b)}; }
+inline void store(double* p, D8 x) noexcept {
+  _mm256_storeu_pd(p, x.a);
+  _mm256_storeu_pd(p + 4, x.b);
+}
+inline D8 load_d(const double* p) noexcept { return {_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4)}; }
+inline void store(bool* p, DM8 m) noexcept {
+  const int bits = _mm256_movemask_pd(m.a) | (_mm256_movemask_pd(m.b) << 4);
+  for (int i = 0; i < kLanes; ++i) p[i] = ((bits >> i) & 1) != 0;
+}
+namespace detail_d {
+inline __m256d pow2i4(__m256d k) noexcept {
+  const __m256i t = _mm256_castpd_si256(_mm256_add_pd(k, _mm256_set1_pd(0x1.8p52)));
+  const __m256i e = _mm256_add_epi64(_mm256_sub_epi64(t, _mm256_set1_epi64x(pm::bits_of(0x1.8p52))), _mm256_set1_epi64x(1023));
+  return _mm256_castsi256_pd(_mm256_slli_epi64(e, 52));
+}
+inline void split_exponent4(__m256d x, __m256d& e, __m256d& m) noexcept {
+  const __m256i b = _mm256_castpd_si256(x);
+  const __m256i eb = _mm256_or_si256(_mm256_srli_epi64(b, 52), _mm256_set1_epi64x(pm::bits_of(0x1p52)));
+  e = _mm256_sub_pd(_mm256_castsi256_pd(eb), _mm256_set1_pd(0x1p52 + 1023.0));
+  m = _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(b, _mm256_set1_epi64x(0x000fffffffffffffLL)),
+                                          _mm256_set1_epi64x(0x3ff0000000000000LL)));
+}
+}  // namespace detail_d
+inline D8 pow2i(D8 k) noexcept { return {detail_d::pow2i4(k.a), detail_d::pow2i4(k.b)}; }
+inline void split_exponent(D8 x, D8& e, D8& m) noexcept {
+  detail_d::split_exponent4(x.a, e.a, m.a);
+  detail_d::split_exponent4(x.b, e.b, m.b);
+}
+
 #else  // portable fallback: the scalar functions, lane by lane
 
 struct D8 {
@@ -136,6 +176,23 @@ inline D8 blend(DM8 m, D8 x, D8 y) noexcept { CSG_IA_D8_MAP(D8, m.v[i] ? x.v[i] 
 inline D8 step(D8 x, int n) noexcept { CSG_IA_D8_MAP(D8, csg::ia::step(x.v[i], n)); }
 inline D8 next_up_nonneg(D8 x) noexcept { CSG_IA_D8_MAP(D8, csg::ia::next_up(x.v[i])); }
 inline D8 next_down_nonneg(D8 x) noexcept { CSG_IA_D8_MAP(D8, detail::fmax2(csg::ia::next_down(x.v[i]), 0.0)); }
+inline D8 like(D8, double c) noexcept { CSG_IA_D8_MAP(D8, c); }
+inline D8 add(D8 x, D8 y) noexcept { CSG_IA_D8_MAP(D8, x.v[i] + y.v[i]); }
+inline D8 sub(D8 x, D8 y) noexcept { CSG_IA_D8_MAP(D8, x.v[i] - y.v[i]); }
+inline D8 abs(D8 x) noexcept { CSG_IA_D8_MAP(D8, pm::abs(x.v[i])); }
+inline D8 floor(D8 x) noexcept { CSG_IA_D8_MAP(D8, pm::floor(x.v[i])); }
+inline D8 ceil(D8 x) noexcept { CSG_IA_D8_MAP(D8, pm::ceil(x.v[i])); }
+inline D8 load_d(const double* p) noexcept { CSG_IA_D8_MAP(D8, p[i]); }
+inline D8 pow2i(D8 k) noexcept { CSG_IA_D8_MAP(D8, pm::pow2i(k.v[i])); }
+inline void store(double* p, D8 x) noexcept {
+  for (int i = 0; i < kLanes; ++i) p[i] = x.v[i];
+}
+inline void store(bool* p, DM8 m) noexcept {
+  for (int i = 0; i < kLanes; ++i) p[i] = m.v[i];
+}
+inline void split_exponent(D8 x, D8& e, D8& m) noexcept {
+  for (int i = 0; i < kLanes; ++i) pm::split_exponent(x.v[i], e.v[i], m.v[i]);
+}
 #undef CSG_IA_D8_MAP
 
 #endif

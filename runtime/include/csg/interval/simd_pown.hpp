@@ -1,9 +1,10 @@
-// pown(Interval8f, n) on 8 lanes: elementary.hpp's pown (double chains of
+// pown(Interval8f, n) on 8 lanes: pown.hpp's pown (double chains of
 // square-and-multiply stepped outward, recip for n < 0, outward narrowing)
 // step for step in double lanes, so it equals Intervalf's pown bit for bit.
 // n is the same for every lane, so every lane runs the same chain.
 #pragma once
 
+#include "csg/interval/pown.hpp"
 #include "csg/interval/simd_core.hpp"
 #include "csg/interval/simd_lanes_double.hpp"
 
