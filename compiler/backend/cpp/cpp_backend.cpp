@@ -147,9 +147,12 @@ void Emitter::includes(std::ostream& os) const {
   }
   os << "#include \"" << header_file_ << "\"\n\n#include <cmath>\n#include <cstddef>\n#include <cstdint>\n";
   os << "#include <limits>\n\n";
-  if (any_op(ops, {Op::Pown, Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt,
-                   Op::Asin, Op::Acos, Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh, Op::Trunc, Op::Log10}))
+  // pown alone needs only its chains; the libm-based functions the rest (trunc is in the core headers).
+  if (any_op(ops, {Op::Pow, Op::Exp, Op::Log, Op::Sin, Op::Cos, Op::Tan, Op::Atan2, Op::Cbrt, Op::Asin, Op::Acos,
+                   Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh, Op::Log10}))
     os << "#include \"csg/interval/elementary.hpp\"\n#include \"csg/interval/simd_elementary.hpp\"\n";
+  else if (any_op(ops, {Op::Pown}))
+    os << "#include \"csg/interval/pown.hpp\"\n#include \"csg/interval/simd_pown.hpp\"\n";
   os << "#include \"csg/dual.hpp\"\n#include \"csg/kernel_support.hpp\"\n#include \"csg/kernel_support8.hpp\"\n";
   if (any_op(ops, {Op::RUnion, Op::SmoothUnion, Op::PaskoUnion}))
     os << "#include \"csg/interval/blend.hpp\"\n#include \"csg/interval/simd_blend.hpp\"\n";

@@ -57,6 +57,17 @@ TEST(CppSelection, PowersAndMinMaxUsePointOps) {
   EXPECT_TRUE(contains(s, "ia::max("));
 }
 
+TEST(CppSelection, PownSceneIncludesNoLibmCode) {
+  const std::string s = emit("scene main = x^500 + y^500 + z^500 - 1;").source;
+  EXPECT_TRUE(contains(s, "#include \"csg/interval/pown.hpp\"")) << s;
+  EXPECT_TRUE(contains(s, "#include \"csg/interval/simd_pown.hpp\""));
+  EXPECT_TRUE(contains(s, "ia::pown("));
+  for (const char* absent : {"elementary.hpp", "ia::sin", "ia::exp", "std::sin"}) EXPECT_FALSE(contains(s, absent)) << absent;
+  const std::string t = emit("scene main = x^500 + sin(y) - 1;").source;  // a libm op brings the full set
+  EXPECT_TRUE(contains(t, "#include \"csg/interval/simd_elementary.hpp\""));
+  EXPECT_FALSE(contains(t, "#include \"csg/interval/pown.hpp\""));
+}
+
 TEST(CppSelection, MaterialCodeOnlyWithMaterials) {
   const std::string painted = emit("import primitives;\nlet red = material(color: vec3(1, 0, 0));\n"
                                    "scene main = paint(sphere(r: 1), red) | sphere(r: 1, center: vec3(1, 0, 0));")
