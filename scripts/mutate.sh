@@ -43,6 +43,12 @@ fault glsl_add_unrounded compiler/backend/glsl/prelude/ia_core.glsl \
   'return vec2(ia_sum_dn(lo, a.x, b.x), ia_sum_up(hi, a.y, b.y));' \
   'return vec2(lo, ia_sum_up(hi, a.y, b.y));' \
   "glsl_ia_test" "-L ^glsl_ia$"
+# A two-part sin/cos reduction (k * P3 dropped): near k pi/2 the remainder
+# loses its relative accuracy, which the point-error tests must see.
+fault poly_reduction_two_parts runtime/include/csg/interval/poly_elementary.hpp \
+  'mul(k, like(x, kP2))), mul(k, like(x, kP3)));' \
+  'mul(k, like(x, kP2))), like(x, 0.0));' \
+  "test_interval" "-R ^PolyElementary"
 # A sign error in a rewrite rule: x * -1 -> x instead of -x.
 fault rule_mul_minus_one compiler/passes/simplify.cpp \
   $'else if (is_const(fn, b, -1.0)) unary(Op::Neg, a);\n        else if (is_const(fn, a, -1.0))' \
