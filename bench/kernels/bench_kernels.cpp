@@ -2,12 +2,14 @@
 // against the scene's kernel (built by the system compiler through csgc
 // build's cache, as `csgc build` would, and loaded with render::Kernel):
 // scalar double and float, and the 8-lane float entry points (points_f,
-// box8_f). Every rate is measured in one process, scene after scene, on the
-// same inputs: 4096 points in the bounds; 1024 boxes, 16 regions of 1/8 of
-// the bounds with 64 boxes of 1/64 in each (as bench/eval). The compiler's
+// box8_f). Every rate is per CPU second of the measuring thread, measured
+// in one process, scene after scene, on the same inputs: 4096 points in the
+// bounds; 1024 boxes, 16 regions of 1/8 of the bounds with 64 boxes of 1/64
+// in each (as bench/eval). The compiler's
 // time per kernel is reported apart (a fresh cache unless --cache DIR is
 // given: then a cached kernel shows "cached"). A markdown table on stdout.
 // Usage: bench_kernels [--seconds S] [--cache DIR] FILE.csg...
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -71,16 +73,24 @@ Inputs make_inputs(const ir::Function& fn) {
   return in;
 }
 
-// Items per second of `pass` (one pass handles `items`), repeated for at least `seconds`.
+// This thread's CPU seconds: on a loaded machine (the shared CI one runs at
+// load 10-20) wall-clock rates mostly measure the scheduler's share.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Items per CPU second of `pass` (one pass handles `items`), repeated for at least `seconds` of CPU time.
 template <class F> double rate(double seconds, std::size_t items, F&& pass) {
   pass();  // warm up
   std::size_t done = 0;
-  const auto t0 = Clock::now();
+  const double t0 = thread_cpu_seconds();
   double elapsed = 0;
   do {
     pass();
     done += items;
-    elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    elapsed = thread_cpu_seconds() - t0;
   } while (elapsed < seconds);
   return static_cast<double>(done) / elapsed;
 }
@@ -112,7 +122,7 @@ int main(int argc, char** argv) {
   const bool fresh = cache.empty();
   if (fresh) cache = (std::filesystem::temp_directory_path() / ("bench_kernels_" + std::to_string(::getpid()))).string();
   const kbuild::Toolchain tc = kbuild::find_toolchain();
-  std::printf("Rates in millions per second; `8f / interp` is the 8-lane kernel's box rate over the interpreter's.\n\n"
+  std::printf("Rates in millions per CPU second; `8f / interp` is the 8-lane kernel's box rate over the interpreter's.\n\n"
               "| scene | compile s | pts interp d | pts kernel d | pts kernel f | pts kernel 8f | boxes interp d |"
               " boxes kernel d | boxes kernel f | boxes kernel 8f | 8f / interp |\n"
               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
