@@ -14,7 +14,7 @@
 namespace csg::vm {
 namespace {
 
-enum class Kind { VarX, VarY, VarZ, Const, Unary, Binary, Compare, Mod };
+enum class Kind { VarX, VarY, VarZ, Const, Unary, Binary, Compare, Mod, Round, Not, And, Or };
 
 struct Opcode {
   const char* name;
@@ -22,7 +22,9 @@ struct Opcode {
   ir::Op op;  // the IR op for Unary and Binary
 };
 
-// fidget's opcode names. compare and mod have no IR op of their own.
+// fidget's opcode names (every one its Context::from_text reads, and recip,
+// which its printers write). compare, mod, round, not, and, or have no IR op
+// of their own.
 constexpr Opcode kOpcodes[] = {
     {"var-x", Kind::VarX, ir::Op::X},          {"var-y", Kind::VarY, ir::Op::Y},
     {"var-z", Kind::VarZ, ir::Op::Z},          {"const", Kind::Const, ir::Op::Const},
@@ -34,7 +36,12 @@ constexpr Opcode kOpcodes[] = {
     {"abs", Kind::Unary, ir::Op::Abs},         {"exp", Kind::Unary, ir::Op::Exp},
     {"ln", Kind::Unary, ir::Op::Log},          {"sin", Kind::Unary, ir::Op::Sin},
     {"cos", Kind::Unary, ir::Op::Cos},         {"compare", Kind::Compare, ir::Op::Sign},
-    {"mod", Kind::Mod, ir::Op::Mod},
+    {"mod", Kind::Mod, ir::Op::Mod},           {"floor", Kind::Unary, ir::Op::Floor},
+    {"ceil", Kind::Unary, ir::Op::Ceil},       {"round", Kind::Round, ir::Op::Trunc},
+    {"tan", Kind::Unary, ir::Op::Tan},         {"asin", Kind::Unary, ir::Op::Asin},
+    {"acos", Kind::Unary, ir::Op::Acos},       {"atan", Kind::Unary, ir::Op::Atan},
+    {"recip", Kind::Unary, ir::Op::Recip},     {"not", Kind::Not, ir::Op::Select},
+    {"and", Kind::And, ir::Op::Select},        {"or", Kind::Or, ir::Op::Select},
 };
 
 int operand_count(Kind k) {
@@ -43,10 +50,14 @@ int operand_count(Kind k) {
     case Kind::VarY:
     case Kind::VarZ: return 0;
     case Kind::Const:
-    case Kind::Unary: return 1;
+    case Kind::Unary:
+    case Kind::Round:
+    case Kind::Not: return 1;
     case Kind::Binary:
     case Kind::Compare:
-    case Kind::Mod: return 2;
+    case Kind::Mod:
+    case Kind::And:
+    case Kind::Or: return 2;
   }
   return 0;
 }
@@ -219,8 +230,27 @@ class Reader {
       // The Euclidean remainder, in [0, |b|) whatever b's sign: the IR's mod
       // (floored, b's sign) by |b|.
       case Kind::Mod: return b_.op(ir::Op::Mod, args[0], b_.op(ir::Op::Abs, args[1]));
+      case Kind::Round: return round_half_away(args[0]);
+      // fidget's logic on floats: 0 is false, anything else (NaN too) true.
+      // not a = 1 if a = 0 else 0; and a b = a if a = 0 else b; or a b = a if
+      // a != 0 else b.
+      case Kind::Not: return b_.op(ir::Op::Select, is_zero(args[0]), b_.constant(1.0), b_.constant(0.0));
+      case Kind::And: return b_.op(ir::Op::Select, is_zero(args[0]), args[0], args[1]);
+      case Kind::Or: return b_.op(ir::Op::Select, b_.op(ir::Op::Ne, args[0], b_.constant(0.0)), args[0], args[1]);
     }
     return std::nullopt;
+  }
+
+  ir::ValueId is_zero(ir::ValueId a) { return b_.op(ir::Op::Eq, a, b_.constant(0.0)); }
+
+  // Rust's f64::round, halves away from zero: trunc(a) + trunc(2 (a -
+  // trunc(a))). The fraction and its double are exact in floating point, so
+  // no rounding moves a value across a half (floor(a + 0.5) would, at
+  // 0.49999999999999994 and past 2^52).
+  ir::ValueId round_half_away(ir::ValueId a) {
+    const ir::ValueId whole = b_.op(ir::Op::Trunc, a);
+    const ir::ValueId frac = b_.op(ir::Op::Sub, a, whole);
+    return b_.op(ir::Op::Add, whole, b_.op(ir::Op::Trunc, b_.op(ir::Op::Add, frac, frac)));
   }
 
   std::optional<ir::ValueId> constant(const Token& t, bool& ok) {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "compiler/frontend/diag.hpp"
 #include "compiler/ir/interpreter.hpp"
@@ -70,6 +71,84 @@ TEST(VmReader, EveryOpcodeMapsToItsMeaning) {
     ASSERT_TRUE(r.module) << c.line << ": " << r.errors();
     EXPECT_DOUBLE_EQ(r.at(c.x, c.y), c.want) << c.line;
   }
+}
+
+// The opcodes fidget's from_text reads beyond the first set, each one .vm
+// against its formula (fidget's eval, f64) at points, and every box around
+// the point encloses the point's value.
+TEST(VmReader, TrigRoundingAndRecipOpcodesAgreeWithTheirFormulas) {
+  struct Case {
+    const char* op;
+    double (*f)(double);
+    std::vector<double> xs;
+  };
+  const Case cases[] = {
+      {"floor", [](double a) { return std::floor(a); }, {-2.5, -1, -0.25, 0, 0.75, 3}},
+      {"ceil", [](double a) { return std::ceil(a); }, {-2.5, -1, -0.25, 0, 0.75, 3}},
+      {"round", [](double a) { return std::round(a); },
+       {-2.5, -1.5, -0.5, -0.49999999999999994, 0, 0.49999999999999994, 0.5, 1.5, 2.4, 4503599627370497.0}},
+      {"tan", [](double a) { return std::tan(a); }, {-1.2, -0.3, 0, 0.7, 1.5}},
+      {"asin", [](double a) { return std::asin(a); }, {-1, -0.5, 0, 0.3, 1}},
+      {"acos", [](double a) { return std::acos(a); }, {-1, -0.5, 0, 0.3, 1}},
+      {"atan", [](double a) { return std::atan(a); }, {-50, -1, 0, 0.3, 1e6}},
+      {"recip", [](double a) { return 1 / a; }, {-4, -0.5, 0.25, 3}},
+  };
+  using I = ia::Interval<double>;
+  for (const Case& c : cases) {
+    Read r(std::string("a var-x\nr ") + c.op + " a\n");
+    ASSERT_TRUE(r.module) << c.op << ": " << r.errors();
+    for (double x : c.xs) {
+      EXPECT_DOUBLE_EQ(r.at(x), c.f(x)) << c.op << " " << x;
+      const I box = r.over(I{std::nextafter(x, -1e300), std::nextafter(x, 1e300)}, I::point(0));
+      EXPECT_TRUE(box.contains(c.f(x))) << c.op << " over a box around " << x;
+    }
+  }
+  // round is Rust's: halves away from zero, and exact past 2^52 (floor(a + 0.5) is not).
+  Read r("a var-x\nr round a\n");
+  EXPECT_EQ(r.at(2.5), 3);
+  EXPECT_EQ(r.at(-2.5), -3);
+  EXPECT_EQ(r.at(0.49999999999999994), 0);
+  EXPECT_EQ(r.at(4503599627370497.0), 4503599627370497.0);
+  // asin, acos: outside [-1, 1] no surface at a point, nothing over a box.
+  Read as("a var-x\nr asin a\n");
+  EXPECT_TRUE(std::isnan(as.at(1.5)));
+  EXPECT_TRUE(as.over(I{1.5, 2}, I::point(0)).is_empty());
+}
+
+// fidget's logic on floats (Context::eval): 0 is false, any other value true;
+// not a = (a == 0), and a b = a if a == 0 else b, or a b = a if a != 0 else b.
+TEST(VmReader, NotAndOrFollowFidgetsFloatLogic) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Read n("a var-x\nr not a\n");
+  ASSERT_TRUE(n.module) << n.errors();
+  EXPECT_EQ(n.at(0), 1);
+  EXPECT_EQ(n.at(-0.0), 1);
+  EXPECT_EQ(n.at(2.5), 0);
+  EXPECT_EQ(n.at(-1e-300), 0);
+  EXPECT_EQ(n.at(nan), 0);  // NaN == 0 is false in fidget too
+  Read a("a var-x\nb var-y\nr and a b\n");
+  ASSERT_TRUE(a.module) << a.errors();
+  EXPECT_EQ(a.at(0, 7), 0);
+  EXPECT_EQ(a.at(1, 7), 7);
+  EXPECT_EQ(a.at(-2, 0.5), 0.5);
+  EXPECT_EQ(a.at(nan, 3), 3);
+  Read o("a var-x\nb var-y\nr or a b\n");
+  ASSERT_TRUE(o.module) << o.errors();
+  EXPECT_EQ(o.at(0, 7), 7);
+  EXPECT_EQ(o.at(1, 7), 1);
+  EXPECT_EQ(o.at(-2, 0.5), -2);
+  EXPECT_TRUE(std::isnan(o.at(nan, 3)));
+  // Over boxes: decided where the operand's box excludes 0, the hull where it holds 0.
+  using I = ia::Interval<double>;
+  const I both = a.over(I{1, 2}, I{5, 6});
+  EXPECT_EQ(both.lo, 5);
+  EXPECT_EQ(both.hi, 6);
+  const I either = o.over(I{-1, 1}, I{5, 6});  // a or, where a = 0, b
+  EXPECT_LE(either.lo, -1);
+  EXPECT_GE(either.hi, 6);
+  const I neg = n.over(I{-1, 1}, I::point(0));
+  EXPECT_EQ(neg.lo, 0);
+  EXPECT_EQ(neg.hi, 1);
 }
 
 // fidget: compare a b is -1, 0, 1 (a < b, a = b, a > b), NaN if either is NaN.
