@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <variant>
 
 #include "compiler/ir/interpreter_field.hpp"
@@ -17,6 +18,28 @@ fe::Span scene_span(const Compilation& c, const std::string& name) {
     for (const fe::Item& item : c.program->modules.back().items)
       if (const auto* s = std::get_if<fe::SceneItem>(&item); s && s->name == name) return s->name_span;
   return fe::Span{0, 0, 0};
+}
+
+// What a warning about fn names and where it points: a scene by its name; a
+// placed shape by its argument to place(...) as written (blanks collapsed,
+// long text cut), at that argument.
+struct Subject {
+  fe::Span where;
+  std::string name;
+};
+Subject subject(const Compilation& c, const ir::Function& fn) {
+  if (!fn.placed_as) return {scene_span(c, fn.name), "scene '" + fn.name + "'"};
+  const ir::SourceRange& r = *fn.placed_as;
+  const std::string_view text = c.sources.file(r.file).text().substr(r.begin, r.end - r.begin);
+  std::string written;
+  for (char ch : text) {
+    const bool blank = ch == ' ' || ch == '\n' || ch == '\t' || ch == '\r';
+    if (!blank) written += ch;
+    else if (!written.empty() && written.back() != ' ') written += ' ';
+  }
+  constexpr std::size_t kMax = 40;
+  if (written.size() > kMax) written = written.substr(0, kMax) + "...";
+  return {fe::Span{r.file, r.begin, r.end}, "placed shape '" + written + "'"};
 }
 
 std::string region_text(const ir::Box3& r) {
@@ -38,16 +61,17 @@ ir::ProvenBounds prove_scene_bounds(Compilation& c, const ir::Function& scene, d
     }
   const ir::ProvenBounds proven =
       ir::prove_bounds(*c.module, scene, ia::Interval<double>::point(t), params, region);
-  const fe::Span where = scene_span(c, scene.name);
+  const Subject who = subject(c, scene);
   if (proven.empty) {
-    c.diags.warning(fe::DiagKind::EmptyShape, where,
-                    "scene '" + scene.name + "' is empty: no point of " + region_text(region) + " has f <= 0");
+    c.diags.warning(fe::DiagKind::EmptyShape, who.where,
+                    who.name + " is empty: no point of " + region_text(region) + " has f <= 0");
   } else if (!scene.bounds_declared && proven.faces_reached != 0) {
     std::string faces;
     for (int k = 0; k < 6; ++k)
       if (proven.faces_reached & (1u << k)) faces += std::string(faces.empty() ? "" : ", ") + ir::face_name(k / 2, k % 2);
-    c.diags.warning(fe::DiagKind::BoundsClipped, where,
-                    "scene '" + scene.name + "' declares no bounds and reaches the face" +
+    // A placed shape has no bounds of its own to declare (its scene's bounds clip it).
+    c.diags.warning(fe::DiagKind::BoundsClipped, who.where,
+                    who.name + (scene.placed_as ? "" : " declares no bounds and") + " reaches the face" +
                         (faces.find(',') == std::string::npos ? " " : "s ") + faces + " of " + region_text(region) +
                         ": its box is clipped there");
   }

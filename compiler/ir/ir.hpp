@@ -63,6 +63,14 @@ struct ParamInfo {
 // definition on both sides of the runtime wall.
 using MaterialInfo = render::Material;
 
+// A byte range of a source file (fe::Span's fields: the IR does not depend on
+// the front end), for diagnostics about an IR function.
+struct SourceRange {
+  std::uint32_t file = 0;
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+};
+
 struct Function {
   std::string name;  // the scene name
   double bounds_lo[3] = {-2, -2, -2};
@@ -86,6 +94,10 @@ struct Function {
   // the point, only in scenes with a material whose colour depends on the
   // point; renderers then shade with it instead of the table's colour.
   std::optional<std::array<ValueId, 4>> colour;
+  // A shape of Module::shapes: its shape argument in the place(...) call that
+  // placed it first, where the driver's warnings about it point and the text
+  // they name it by. Not part of the IR text.
+  std::optional<SourceRange> placed_as;
 
   // Every result, for code that renumbers values.
   std::vector<ValueId*> results() {

@@ -77,6 +77,7 @@ Value Lowerer::place_shape(const fe::CallExpr& e, const Ctx& ctx) {
   ShapeNode node;
   node.kind = ShapeNode::Kind::Place;
   node.a = eval_shape(*arg(0), ctx);
+  node.expr = arg(0);
   render::Placement& pl = node.placement;
   // The components of a vec3 (or num) argument, each a finite constant.
   auto numbers = [&](const fe::Expr& x, double* out, const char* name) {
@@ -165,18 +166,23 @@ void Lowerer::collect_instances(const ShapeNode* root, const Point& world, ir::F
   // Shapes that lower to the same values (the builder shares equal IR) are one shape.
   std::map<std::pair<ValueId, ValueId>, std::uint32_t> shape_of;
   std::vector<Sample> locals;
+  std::vector<const fe::Expr*> written;  // each local's shape argument where it was first placed
   for (const ShapeNode* leaf : leaves) {
     const Sample local = sample(leaf->a, world);
     auto [it, added] = shape_of.emplace(std::make_pair(local.field, local.material),
                                         static_cast<std::uint32_t>(module_.shapes.size() + locals.size()));
-    if (added) locals.push_back(local);
+    if (added) {
+      locals.push_back(local);
+      written.push_back(leaf->expr);
+    }
     render::Placement pl = leaf->placement;
     pl.shape = it->second;
     fn.instances.push_back(pl);
   }
-  for (const Sample& local : locals) {
-    ir::Function shape = extract(fn, local.field, local.material);
+  for (std::size_t i = 0; i < locals.size(); ++i) {
+    ir::Function shape = extract(fn, locals[i].field, locals[i].material);
     shape.name = fn.name + ".shape" + std::to_string(module_.shapes.size());
+    if (const fe::Expr* w = written[i]) shape.placed_as = ir::SourceRange{w->span.file, w->span.begin, w->span.end};
     module_.shapes.push_back(std::move(shape));
   }
 }

@@ -91,7 +91,7 @@ struct ShapeNode {
     Place,       // a placed instance of a (placement)
   };
   Kind kind = Kind::Expr;
-  const fe::Expr* expr = nullptr;  // Expr
+  const fe::Expr* expr = nullptr;  // Expr; Place: the shape argument of place(...), for warnings
   Scope scope;                     // Expr
   Sample fixed;                    // Fixed
   const ShapeNode* a = nullptr;

@@ -79,6 +79,22 @@ with tempfile.TemporaryDirectory() as tmp:
     report("empty shape: a warning", None if "[empty-shape]" in p.stderr and "'nothing'" in p.stderr
            else repr(p.stderr))
 
+    # Placed instances: a warning about a placed shape points at its argument
+    # to place(...) and names it as written there, not as SCENE.shapeK.
+    placed = write("placed.csg", "import primitives;\nlet nothing = x^2 + y^2 + z^2 + 1;\n"
+                   "scene main = place(sphere(r: 0.5), at: vec3(1, 0, 0)) | place(nothing, at: vec3(-1, 0, 0))\n"
+                   "  | place(x^2 +   y^2 - 1, at: vec3(0, 2, 0));\n")
+    p = run(["render", placed, "--backend", "reference", "--size", "8x8", "-o", os.path.join(tmp, "placed.png")])
+    report("placed empty shape: located at its place(...) argument, named as written",
+           None if p.returncode == 0 and f"{placed}:3:63: warning: placed shape 'nothing' is empty" in p.stderr
+           and "[empty-shape]" in p.stderr else f"exit {p.returncode}, {p.stderr!r}")
+    report("placed clipped shape: located, named as written (blanks collapsed), its faces",
+           None if f"{placed}:4:11: warning: placed shape 'x^2 + y^2 - 1' reaches the faces -z, +z" in p.stderr
+           and "[bounds-clipped]" in p.stderr else repr(p.stderr))
+    report("placed shapes: no internal names in warnings", None if ".shape" not in p.stderr else repr(p.stderr))
+    report("placed shapes: the well-bounded sphere gets no warning",
+           None if p.stderr.count("warning:") == 2 else repr(p.stderr))
+
     bad = write("bad.csg", "import primitives;\nscene main = sphre(1);\n")
     p = run(["check", "--bounds", bad])
     report("file with errors: located error, exit 1",
