@@ -1,6 +1,8 @@
 // Calls: user functions (inlined), sampling s(q), and the built-ins.
 #include <cmath>
+#include <fmt/format.h>
 
+#include "compiler/ir/printer.hpp"
 #include "compiler/lower/lowerer.hpp"
 #include "compiler/sema/binding.hpp"
 #include "compiler/support/internal_error.hpp"
@@ -35,7 +37,9 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
     Value v;
     if (bound.arg_for_param[p] >= 0) {
       // Shape arguments are closures over the argument expression.
-      v = eval_as(*e.args[static_cast<std::size_t>(bound.arg_for_param[p])].value, ctx, param.type);
+      const fe::Expr& a = *e.args[static_cast<std::size_t>(bound.arg_for_param[p])].value;
+      v = eval_as(a, ctx, param.type);
+      if (v.kind == Value::Kind::Num && v.written == nullptr) v.written = &a;
     } else {
       CSG_CHECK(param.default_value != nullptr, "lowering: missing argument '" + param.name + "'");
       v = eval_as(*param.default_value, callee, param.type);  // sees the earlier parameters
@@ -43,6 +47,37 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
     callee.scope.locals = callee.scope.locals.bind(param.name, v);
   }
   return eval_as(*fn.body, callee, fn.return_type ? *fn.return_type : fn.body->type);
+}
+
+// Blend parameters the formula divides by (docs/stdlib.md, "Blend
+// parameters"). smooth_min's width k (smooth_union, smooth_intersection,
+// smooth_difference): at k = 0 a point gives min or max (or NaN) and a box
+// nothing, below it the formula is no blend; so a constant k must be > 0 and
+// a param k declared above 0. pasko_union's a1, a2 (blend_union,
+// blend_intersection) must not be 0 the same way. Other values (t, the
+// point) are the caller's to keep in range.
+void Lowerer::check_divisor(const Value& v, const fe::Expr& here, Divisor need) {
+  const bool positive = need == Divisor::BlendWidth;
+  const char* what = positive ? "the blend width k" : "the blend scale a1 or a2";
+  const char* rule = positive ? "greater than 0" : "nonzero";
+  const char* why = positive ? "smooth_min, smooth_union, smooth_intersection and smooth_difference divide by it"
+                             : "pasko_union, blend_union and blend_intersection divide by it";
+  auto fits = [&](double lo, double hi) { return lo > 0 || (!positive && hi < 0); };
+  const fe::Expr& at = v.written != nullptr ? *v.written : here;
+  if (const std::optional<std::int64_t> i = em().param_of(v.c[0])) {
+    const ir::ParamInfo& info = module_.params.at(static_cast<std::size_t>(*i));
+    if (fits(info.lo, info.hi)) return;
+    diags_.error(fe::DiagKind::InvalidRange, at.span,
+                 fmt::format("{} must be {} ({}); it is param '{}', whose range [{}, {}] does not keep it so",
+                             what, rule, why, info.name, ir::format_number(info.lo), ir::format_number(info.hi)));
+    failed_ = true;
+    return;
+  }
+  const std::optional<ir::ConstValue> c = em().const_value(v.c[0]);
+  if (!c || fits(c->range.lo, c->range.hi)) return;  // not a constant, or one in range
+  diags_.error(fe::DiagKind::InvalidRange, at.span,
+               fmt::format("{} must be {} ({}), got {}", what, rule, why, ir::format_number(c->near)));
+  failed_ = true;
 }
 
 Value Lowerer::sample_call(const fe::CallExpr& e, const Ctx& ctx) {
@@ -126,12 +161,18 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
     case Builtin::RfunctionUnion:
     case Builtin::SmoothMin: {
       const ValueId a = eval_numeric(arg(0), ctx).c[0], b = eval_numeric(arg(1), ctx).c[0];
-      const ValueId p = eval_numeric(arg(2), ctx).c[0];
+      const Value k = eval_numeric(arg(2), ctx);
+      const ValueId p = k.c[0];
+      if (id == Builtin::SmoothMin) check_divisor(k, arg(2), Divisor::BlendWidth);
       return Value::number(em().ternary(id == Builtin::RfunctionUnion ? Op::RUnion : Op::SmoothUnion, a, b, p));
     }
     case Builtin::PaskoUnion: {
       ValueId v[5];
-      for (std::size_t i = 0; i < 5; ++i) v[i] = eval_numeric(arg(i), ctx).c[0];
+      for (std::size_t i = 0; i < 5; ++i) {
+        const Value a = eval_numeric(arg(i), ctx);
+        if (i >= 3) check_divisor(a, arg(i), Divisor::BlendScale);
+        v[i] = a.c[0];
+      }
       return Value::number(em().pasko_union(v[0], v[1], v[2], v[3], v[4]));
     }
     case Builtin::Select: return select_value(cond_to_bool(eval_cond(arg(0), ctx)), arg(1), arg(2), e.type, ctx);

@@ -34,6 +34,12 @@ std::optional<bool> Emitter::bool_constant(ValueId v) const {
   return std::nullopt;
 }
 
+std::optional<std::int64_t> Emitter::param_of(ValueId v) const {
+  const ir::Instr& in = fn_.instrs.at(v);
+  if (in.op != ir::Op::Param) return std::nullopt;
+  return in.iimm;
+}
+
 bool Emitter::is_constant(ValueId v, double value) const {
   auto c = exact_constant(v);
   return c && *c == value && std::signbit(*c) == std::signbit(value);

@@ -42,6 +42,8 @@ class Emitter {
   std::optional<double> exact_constant(ValueId v) const;
   std::optional<bool> bool_constant(ValueId v) const;
   bool is_constant(ValueId v, double value) const;
+  // The param index when v is a param itself (not an expression of one).
+  std::optional<std::int64_t> param_of(ValueId v) const;
 
  private:
   ir::Function& fn_;

@@ -62,6 +62,8 @@ class Lowerer {
   // ---- calls (calls.cpp) ----
   Value eval_call(const fe::CallExpr& e, const Ctx& ctx);
   Value call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, const Ctx& ctx);
+  enum class Divisor { BlendWidth, BlendScale };  // > 0; nonzero
+  void check_divisor(const Value& v, const fe::Expr& here, Divisor need);
   Value sample_call(const fe::CallExpr& e, const Ctx& ctx);
   Value call_builtin(const fe::CallExpr& e, sema::Builtin id, const Ctx& ctx);
   Value vector_constructor(const fe::CallExpr& e, int n, const Ctx& ctx);

@@ -65,6 +65,9 @@ struct Value {
   const ShapeNode* shape = nullptr;  // Shape
   std::shared_ptr<const std::vector<Value>> items;  // Array: its elements (num, vec or shape values)
   std::optional<Colour> colour;  // Material, while colour is tracked: its colour here
+  // Num: the argument a caller wrote for it, kept while functions pass it on
+  // by name, so a check deep in the stdlib points at the user's argument.
+  const fe::Expr* written = nullptr;
 
   static Value number(ValueId v);
   static Value vector(const ValueId* comps, int n);

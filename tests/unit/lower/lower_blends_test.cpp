@@ -48,6 +48,8 @@ const Pair kPairs[] = {
     {"r_difference", "r_difference(fa(), fb())", "old_ri(fa(), -fb(), 0)"},
     {"smooth_union", "smooth_union(fa(), fb(), 0.25)", "old_su(fa(), fb(), 0.25)"},
     {"smooth_intersection", "smooth_intersection(fa(), fb(), 0.4)", "-old_su(-fa(), -fb(), 0.4)"},
+    {"smooth_difference", "smooth_difference(fa(), fb(), 0.3)", "-old_su(-fa(), fb(), 0.3)"},
+    {"smooth_union_narrow", "smooth_union(fa(), fb(), 1e-3)", "old_su(fa(), fb(), 1e-3)"},
     {"blend_union", "blend_union(fa(), fb())", "old_bu(fa(), fb())"},
     {"blend_intersection", "blend_intersection(fa(), fb())", "old_bi(fa(), fb())"},
 };
