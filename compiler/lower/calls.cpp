@@ -54,29 +54,42 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
 // smooth_difference): at k = 0 a point gives min or max (or NaN) and a box
 // nothing, below it the formula is no blend; so a constant k must be > 0 and
 // a param k declared above 0. pasko_union's a1, a2 (blend_union,
-// blend_intersection) must not be 0 the same way. Other values (t, the
+// blend_intersection) must not be 0, rfunction_union's alpha (r_union,
+// r_intersection, r_difference) not -1, the same way. Other values (t, the
 // point) are the caller's to keep in range.
 void Lowerer::check_divisor(const Value& v, const fe::Expr& here, Divisor need) {
-  const bool positive = need == Divisor::BlendWidth;
-  const char* what = positive ? "the blend width k" : "the blend scale a1 or a2";
-  const char* rule = positive ? "greater than 0" : "nonzero";
-  const char* why = positive ? "smooth_min, smooth_union, smooth_intersection and smooth_difference divide by it"
-                             : "pasko_union, blend_union and blend_intersection divide by it";
-  auto fits = [&](double lo, double hi) { return lo > 0 || (!positive && hi < 0); };
+  struct Rule {
+    const char* what;
+    const char* rule;
+    const char* why;
+    double at;        // the value excluded (and, for positive, all below it)
+    bool positive;
+  };
+  static constexpr Rule kRules[] = {
+      {"the blend width k", "greater than 0",
+       "smooth_min, smooth_union, smooth_intersection and smooth_difference divide by it", 0, true},
+      {"the blend scale a1 or a2", "nonzero", "pasko_union, blend_union and blend_intersection divide by it", 0,
+       false},
+      {"the R-function alpha", "other than -1",
+       "rfunction_union, r_union, r_intersection and r_difference divide by 1 + alpha", -1, false},
+  };
+  const Rule& r = kRules[static_cast<std::size_t>(need)];
+  auto fits = [&](double lo, double hi) { return lo > r.at || (!r.positive && hi < r.at); };
   const fe::Expr& at = v.written != nullptr ? *v.written : here;
   if (const std::optional<std::int64_t> i = em().param_of(v.c[0])) {
     const ir::ParamInfo& info = module_.params.at(static_cast<std::size_t>(*i));
     if (fits(info.lo, info.hi)) return;
     diags_.error(fe::DiagKind::InvalidRange, at.span,
                  fmt::format("{} must be {} ({}); it is param '{}', whose range [{}, {}] does not keep it so",
-                             what, rule, why, info.name, ir::format_number(info.lo), ir::format_number(info.hi)));
+                             r.what, r.rule, r.why, info.name, ir::format_number(info.lo),
+                             ir::format_number(info.hi)));
     failed_ = true;
     return;
   }
   const std::optional<ir::ConstValue> c = em().const_value(v.c[0]);
   if (!c || fits(c->range.lo, c->range.hi)) return;  // not a constant, or one in range
   diags_.error(fe::DiagKind::InvalidRange, at.span,
-               fmt::format("{} must be {} ({}), got {}", what, rule, why, ir::format_number(c->near)));
+               fmt::format("{} must be {} ({}), got {}", r.what, r.rule, r.why, ir::format_number(c->near)));
   failed_ = true;
 }
 
@@ -163,7 +176,7 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
       const ValueId a = eval_numeric(arg(0), ctx).c[0], b = eval_numeric(arg(1), ctx).c[0];
       const Value k = eval_numeric(arg(2), ctx);
       const ValueId p = k.c[0];
-      if (id == Builtin::SmoothMin) check_divisor(k, arg(2), Divisor::BlendWidth);
+      check_divisor(k, arg(2), id == Builtin::SmoothMin ? Divisor::BlendWidth : Divisor::RAlpha);
       return Value::number(em().ternary(id == Builtin::RfunctionUnion ? Op::RUnion : Op::SmoothUnion, a, b, p));
     }
     case Builtin::PaskoUnion: {

@@ -62,7 +62,7 @@ class Lowerer {
   // ---- calls (calls.cpp) ----
   Value eval_call(const fe::CallExpr& e, const Ctx& ctx);
   Value call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, const Ctx& ctx);
-  enum class Divisor { BlendWidth, BlendScale };  // > 0; nonzero
+  enum class Divisor { BlendWidth, BlendScale, RAlpha };  // > 0; nonzero; not -1 (kRules' order)
   void check_divisor(const Value& v, const fe::Expr& here, Divisor need);
   Value sample_call(const fe::CallExpr& e, const Ctx& ctx);
   Value call_builtin(const fe::CallExpr& e, sema::Builtin id, const Ctx& ctx);
