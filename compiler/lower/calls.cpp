@@ -1,6 +1,8 @@
 // Calls: user functions (inlined), sampling s(q), and the built-ins.
 #include <cmath>
+#include <fmt/format.h>
 
+#include "compiler/ir/printer.hpp"
 #include "compiler/lower/lowerer.hpp"
 #include "compiler/sema/binding.hpp"
 #include "compiler/support/internal_error.hpp"
@@ -35,7 +37,9 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
     Value v;
     if (bound.arg_for_param[p] >= 0) {
       // Shape arguments are closures over the argument expression.
-      v = eval_as(*e.args[static_cast<std::size_t>(bound.arg_for_param[p])].value, ctx, param.type);
+      const fe::Expr& a = *e.args[static_cast<std::size_t>(bound.arg_for_param[p])].value;
+      v = eval_as(a, ctx, param.type);
+      if (v.kind == Value::Kind::Num && v.written == nullptr) v.written = &a;
     } else {
       CSG_CHECK(param.default_value != nullptr, "lowering: missing argument '" + param.name + "'");
       v = eval_as(*param.default_value, callee, param.type);  // sees the earlier parameters
@@ -43,6 +47,50 @@ Value Lowerer::call_function(const fe::CallExpr& e, sema::TopLevelRef fn_ref, co
     callee.scope.locals = callee.scope.locals.bind(param.name, v);
   }
   return eval_as(*fn.body, callee, fn.return_type ? *fn.return_type : fn.body->type);
+}
+
+// Blend parameters the formula divides by (docs/stdlib.md, "Blend
+// parameters"). smooth_min's width k (smooth_union, smooth_intersection,
+// smooth_difference): at k = 0 a point gives min or max (or NaN) and a box
+// nothing, below it the formula is no blend; so a constant k must be > 0 and
+// a param k declared above 0. pasko_union's a1, a2 (blend_union,
+// blend_intersection) must not be 0, rfunction_union's alpha (r_union,
+// r_intersection, r_difference) not -1, the same way. Other values (t, the
+// point) are the caller's to keep in range.
+void Lowerer::check_divisor(const Value& v, const fe::Expr& here, Divisor need) {
+  struct Rule {
+    const char* what;
+    const char* rule;
+    const char* why;
+    double at;        // the value excluded (and, for positive, all below it)
+    bool positive;
+  };
+  static constexpr Rule kRules[] = {
+      {"the blend width k", "greater than 0",
+       "smooth_min, smooth_union, smooth_intersection and smooth_difference divide by it", 0, true},
+      {"the blend scale a1 or a2", "nonzero", "pasko_union, blend_union and blend_intersection divide by it", 0,
+       false},
+      {"the R-function alpha", "other than -1",
+       "rfunction_union, r_union, r_intersection and r_difference divide by 1 + alpha", -1, false},
+  };
+  const Rule& r = kRules[static_cast<std::size_t>(need)];
+  auto fits = [&](double lo, double hi) { return lo > r.at || (!r.positive && hi < r.at); };
+  const fe::Expr& at = v.written != nullptr ? *v.written : here;
+  if (const std::optional<std::int64_t> i = em().param_of(v.c[0])) {
+    const ir::ParamInfo& info = module_.params.at(static_cast<std::size_t>(*i));
+    if (fits(info.lo, info.hi)) return;
+    diags_.error(fe::DiagKind::InvalidRange, at.span,
+                 fmt::format("{} must be {} ({}); it is param '{}', whose range [{}, {}] does not keep it so",
+                             r.what, r.rule, r.why, info.name, ir::format_number(info.lo),
+                             ir::format_number(info.hi)));
+    failed_ = true;
+    return;
+  }
+  const std::optional<ir::ConstValue> c = em().const_value(v.c[0]);
+  if (!c || fits(c->range.lo, c->range.hi)) return;  // not a constant, or one in range
+  diags_.error(fe::DiagKind::InvalidRange, at.span,
+               fmt::format("{} must be {} ({}), got {}", r.what, r.rule, r.why, ir::format_number(c->near)));
+  failed_ = true;
 }
 
 Value Lowerer::sample_call(const fe::CallExpr& e, const Ctx& ctx) {
@@ -126,12 +174,18 @@ Value Lowerer::call_builtin(const fe::CallExpr& e, Builtin id, const Ctx& ctx) {
     case Builtin::RfunctionUnion:
     case Builtin::SmoothMin: {
       const ValueId a = eval_numeric(arg(0), ctx).c[0], b = eval_numeric(arg(1), ctx).c[0];
-      const ValueId p = eval_numeric(arg(2), ctx).c[0];
+      const Value k = eval_numeric(arg(2), ctx);
+      const ValueId p = k.c[0];
+      check_divisor(k, arg(2), id == Builtin::SmoothMin ? Divisor::BlendWidth : Divisor::RAlpha);
       return Value::number(em().ternary(id == Builtin::RfunctionUnion ? Op::RUnion : Op::SmoothUnion, a, b, p));
     }
     case Builtin::PaskoUnion: {
       ValueId v[5];
-      for (std::size_t i = 0; i < 5; ++i) v[i] = eval_numeric(arg(i), ctx).c[0];
+      for (std::size_t i = 0; i < 5; ++i) {
+        const Value a = eval_numeric(arg(i), ctx);
+        if (i >= 3) check_divisor(a, arg(i), Divisor::BlendScale);
+        v[i] = a.c[0];
+      }
       return Value::number(em().pasko_union(v[0], v[1], v[2], v[3], v[4]));
     }
     case Builtin::Select: return select_value(cond_to_bool(eval_cond(arg(0), ctx)), arg(1), arg(2), e.type, ctx);

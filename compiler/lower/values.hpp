@@ -65,6 +65,9 @@ struct Value {
   const ShapeNode* shape = nullptr;  // Shape
   std::shared_ptr<const std::vector<Value>> items;  // Array: its elements (num, vec or shape values)
   std::optional<Colour> colour;  // Material, while colour is tracked: its colour here
+  // Num: the argument a caller wrote for it, kept while functions pass it on
+  // by name, so a check deep in the stdlib points at the user's argument.
+  const fe::Expr* written = nullptr;
 
   static Value number(ValueId v);
   static Value vector(const ValueId* comps, int n);
@@ -91,7 +94,7 @@ struct ShapeNode {
     Place,       // a placed instance of a (placement)
   };
   Kind kind = Kind::Expr;
-  const fe::Expr* expr = nullptr;  // Expr
+  const fe::Expr* expr = nullptr;  // Expr; Place: the shape argument of place(...), for warnings
   Scope scope;                     // Expr
   Sample fixed;                    // Fixed
   const ShapeNode* a = nullptr;
