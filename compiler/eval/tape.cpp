@@ -1,6 +1,7 @@
 #include "compiler/eval/tape.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 #include <utility>
 
@@ -38,6 +39,52 @@ std::uint32_t take_slot(TapeScratch& s, std::uint32_t& num_slots) {
   return slot;
 }
 
+// The position whose value equals p's over the region: p itself when
+// undecided, else its chosen operand's, resolved (chains of decided mins
+// through their operands). Resolved chains are remembered for this call
+// (memo valid where stamp == epoch), so a chain is walked once.
+std::uint32_t resolve(const Tape& tape, std::span<const std::uint8_t> choices, TapeScratch& s, std::uint32_t p) {
+  if (choices[p] == kBoth) return p;
+  std::uint32_t q = p;
+  while (choices[q] != kBoth && s.stamp[q] != s.epoch) {
+    const std::uint8_t c = choices[q];
+    const ir::Op op = tape.instrs[q].op;
+    const bool binary = op == ir::Op::Min || op == ir::Op::Max;
+    CSG_CHECK((binary && (c == kOperand0 || c == kOperand1)) ||
+                  (op == ir::Op::Select && (c == kOperand1 || c == kOperand2)),
+              "a choice on an instruction that has none");
+    q = tape.args[q][c - 1];
+  }
+  const std::uint32_t to = choices[q] == kBoth ? q : s.memo[q];
+  for (std::uint32_t r = p; r != q; r = tape.args[r][choices[r] - 1]) {
+    s.memo[r] = to;
+    s.stamp[r] = s.epoch;
+  }
+  return to;
+}
+
+// The scratch's per-position state for a tape of n positions: slot all kNone
+// and live all clear (each call leaves them so, clearing only what it set,
+// unless it threw), a fresh epoch for the memo.
+void prepare(TapeScratch& s, std::size_t n) {
+  if (!s.clean) {
+    std::fill(s.slot.begin(), s.slot.end(), kNone);
+    std::fill(s.live.begin(), s.live.end(), 0);
+  }
+  s.clean = false;
+  if (s.slot.size() < n) s.slot.resize(n, kNone);
+  if (s.live.size() < (n + 63) / 64) s.live.resize((n + 63) / 64, 0);
+  if (s.position.size() < n) s.position.resize(n);
+  if (s.memo.size() < n) {
+    s.memo.resize(n);
+    s.stamp.resize(n, 0);
+  }
+  if (++s.epoch == 0) {  // wrapped: no stamp may look current
+    std::fill(s.stamp.begin(), s.stamp.end(), 0);
+    s.epoch = 1;
+  }
+}
+
 }  // namespace
 
 Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, std::span<const std::size_t> roots,
@@ -45,56 +92,54 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
   const std::size_t n = tape.instrs.size();
   CSG_CHECK(choices.size() == n, "choices do not match the tape");
   CSG_CHECK(roots.size() <= 4, "a tape has at most 4 results");
-  // alias[i]: the position whose value equals position i's over the region
-  // (operands precede their readers, so one forward sweep resolves chains).
-  s.alias.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t c = choices[i];
-    if (c == kBoth) {
-      s.alias[i] = static_cast<std::uint32_t>(i);
-      continue;
-    }
-    const ir::Op op = tape.instrs[i].op;
-    const bool binary = op == ir::Op::Min || op == ir::Op::Max;
-    CSG_CHECK((binary && (c == kOperand0 || c == kOperand1)) ||
-                  (op == ir::Op::Select && (c == kOperand1 || c == kOperand2)),
-              "a choice on an instruction that has none");
-    s.alias[i] = s.alias[tape.args[i][c - 1]];
-  }
-  // Backward: slot[p] is the new slot of position p's value once a later
-  // kept instruction (or a root) reads it; kNone while nothing does.
-  s.slot.assign(n, kNone);
-  s.position.resize(n);
+  prepare(s, n);
+  // Backward from the roots over the positions read only (a bit in `live`
+  // each, the highest taken next: operands precede their readers), so the
+  // cost follows the kept part, not the parent's length. slot[p] is the new
+  // slot of position p's value once a later kept instruction (or a root)
+  // reads it; kNone while nothing does. A reader reads a decided
+  // instruction's resolved position instead (resolve).
   s.free_slots.clear();
   s.reversed.clear();
   s.reversed_args.clear();
+  s.kept_pos.clear();
   Tape out;
+  const auto read = [&](std::uint32_t p) {
+    if (s.slot[p] == kNone) {
+      s.slot[p] = take_slot(s, out.num_slots);
+      s.live[p / 64] |= std::uint64_t{1} << (p % 64);
+    }
+    return s.slot[p];
+  };
   for (std::size_t r = 0; r < roots.size(); ++r) {
     CSG_CHECK(roots[r] < tape.num_results, "tape result out of range");
-    const std::uint32_t p = s.alias[tape.result_pos[roots[r]]];
-    if (s.slot[p] == kNone) s.slot[p] = take_slot(s, out.num_slots);
-    out.results[r] = s.slot[p];
+    const std::uint32_t p = resolve(tape, choices, s, tape.result_pos[roots[r]]);
+    out.results[r] = read(p);
     out.result_pos[r] = p;  // an old position until the renumbering below
   }
   out.num_results = roots.size();
-  for (std::size_t i = n; i-- > 0;) {
-    if (choices[i] != kBoth || s.slot[i] == kNone) continue;  // replaced by its operand, or unused
-    s.position[i] = static_cast<std::uint32_t>(s.reversed.size());  // counted from the end
-    Instr& in = s.reversed.emplace_back(tape.instrs[i]);  // one copy, edited in place
-    in.out = s.slot[i];
-    // Above its definition the value is gone: its slot is free there, and
-    // may be an operand's (every VM reads operands before writing).
-    s.free_slots.push_back(in.out);
-    std::array<std::uint32_t, 3> args{};
-    std::uint32_t* operand[3] = {&in.a, &in.b, &in.c};
-    for (std::size_t k = 0; k < arity(in); ++k) {
-      const std::uint32_t p = s.alias[tape.args[i][k]];
-      if (s.slot[p] == kNone) s.slot[p] = take_slot(s, out.num_slots);
-      *operand[k] = s.slot[p];
-      args[k] = p;
+  for (std::size_t w = (n + 63) / 64; w-- > 0;) {
+    while (s.live[w] != 0) {
+      const int bit = 63 - std::countl_zero(s.live[w]);
+      s.live[w] &= ~(std::uint64_t{1} << bit);
+      const std::uint32_t i = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(bit));
+      s.position[i] = static_cast<std::uint32_t>(s.reversed.size());  // counted from the end
+      s.kept_pos.push_back(i);
+      Instr& in = s.reversed.emplace_back(tape.instrs[i]);  // one copy, edited in place
+      in.out = s.slot[i];
+      // Above its definition the value is gone: its slot is free there, and
+      // may be an operand's (every VM reads operands before writing).
+      s.free_slots.push_back(in.out);
+      std::array<std::uint32_t, 3> args{};
+      std::uint32_t* operand[3] = {&in.a, &in.b, &in.c};
+      for (std::size_t k = 0; k < arity(in); ++k) {
+        const std::uint32_t p = resolve(tape, choices, s, tape.args[i][k]);
+        *operand[k] = read(p);
+        args[k] = p;
+      }
+      if (in.op == ir::Op::Param) out.num_params = std::max(out.num_params, static_cast<std::size_t>(in.iimm) + 1);
+      s.reversed_args.push_back(args);
     }
-    if (in.op == ir::Op::Param) out.num_params = std::max(out.num_params, static_cast<std::size_t>(in.iimm) + 1);
-    s.reversed_args.push_back(args);
   }
   // Forward order, operand and root positions renumbered to the new tape.
   const std::uint32_t kept = static_cast<std::uint32_t>(s.reversed.size());
@@ -108,10 +153,11 @@ Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, st
   }
   if (source) {
     source->resize(kept);
-    for (std::size_t i = 0; i < n; ++i)
-      if (choices[i] == kBoth && s.slot[i] != kNone) (*source)[renumber(static_cast<std::uint32_t>(i))] = static_cast<std::uint32_t>(i);
+    for (std::uint32_t k = 0; k < kept; ++k) (*source)[kept - 1 - k] = s.kept_pos[k];
   }
   for (std::size_t r = 0; r < out.num_results; ++r) out.result_pos[r] = renumber(out.result_pos[r]);
+  for (const std::uint32_t p : s.kept_pos) s.slot[p] = kNone;  // live is clear: each bit was taken
+  s.clean = true;
   return out;
 }
 

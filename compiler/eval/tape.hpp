@@ -41,7 +41,15 @@ struct Tape {
 // Buffers reused across tape builds and specializations, so that a
 // specialization allocates nothing beyond the new tapes.
 struct TapeScratch {
-  std::vector<std::uint32_t> alias, slot, position, free_slots;
+  std::vector<std::uint32_t> alias;  // build_tape: value id -> position
+  // specialize_tape's per-position state: slot (kNone between calls), live
+  // (a bit per position read, clear between calls), memo (a decided
+  // position's resolved one, valid where stamp == epoch), position.
+  std::vector<std::uint32_t> slot, position, memo, stamp;
+  std::vector<std::uint64_t> live;
+  std::uint32_t epoch = 0;
+  bool clean = true;  // slot and live as above (false after a throw)
+  std::vector<std::uint32_t> free_slots, kept_pos;
   std::vector<Instr> reversed;
   std::vector<std::array<std::uint32_t, 3>> reversed_args;
   std::vector<std::uint8_t> undecided;  // field_tape's choices, none decided
@@ -59,11 +67,14 @@ enum Choice : std::uint8_t { kBoth = 0, kOperand0 = 1, kOperand1 = 2, kOperand2 
 
 // The tape of roots `roots` (positions into tape.results) of `tape`, equal to
 // it wherever `choices` (one per instruction of tape) hold: a decided
-// instruction's readers read its chosen operand instead. One forward sweep
-// resolves the choices; one backward sweep keeps what the roots use and
-// assigns slots (a value's slot is taken at its last use, seen first, and
-// freed where it is written), so the working set is the peak number of
-// values alive at once. Only scratch's buffers and the result allocate.
+// instruction's readers read its chosen operand instead. One backward sweep
+// over the positions read keeps what the roots use, resolving decided
+// operands as it meets them, and assigns slots (a value's slot is taken at
+// its last use, seen first, and freed where it is written), so the working
+// set is the peak number of values alive at once, and the cost follows the
+// new tape's length. A choice is checked where a reader meets it (an
+// impossible one throws InternalError). Only scratch's buffers and the
+// result allocate.
 // With `source`, also each new instruction's position in `tape`.
 Tape specialize_tape(const Tape& tape, std::span<const std::uint8_t> choices, std::span<const std::size_t> roots,
                      TapeScratch& scratch, std::vector<std::uint32_t>* source = nullptr);

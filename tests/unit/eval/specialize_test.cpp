@@ -8,11 +8,13 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "compiler/eval/tape_field.hpp"
 #include "compiler/ir/builder.hpp"
 #include "compiler/ir/interpreter.hpp"
+#include "compiler/support/internal_error.hpp"
 #include "tests/unit/eval/eval_test_util.hpp"
 #include "tests/unit/eval/paper_scenes.hpp"
 
@@ -295,6 +297,63 @@ TEST(Specialize, UndecidedRebuildIsTheSameTape) {
     EXPECT_LE(again.num_slots, all.num_slots) << s;
     for (std::size_t i = 0; i < all.instrs.size(); ++i) EXPECT_EQ(again.instrs[i].op, all.instrs[i].op) << s << " " << i;
     for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(again.result_pos[r], all.result_pos[r]) << s;
+  }
+}
+
+// Two tapes equal in every field the VM and a further specialization read.
+void expect_same_tape(const Tape& a, const Tape& b, const std::string& where) {
+  ASSERT_EQ(a.instrs.size(), b.instrs.size()) << where;
+  for (std::size_t i = 0; i < a.instrs.size(); ++i) {
+    const Instr &x = a.instrs[i], &y = b.instrs[i];
+    EXPECT_TRUE(x.op == y.op && x.out == y.out && x.a == y.a && x.b == y.b && x.c == y.c && x.iimm == y.iimm)
+        << where << " " << i;
+    EXPECT_EQ(a.args[i], b.args[i]) << where << " " << i;
+  }
+  EXPECT_EQ(a.num_slots, b.num_slots) << where;
+  EXPECT_EQ(a.results, b.results) << where;
+  EXPECT_EQ(a.result_pos, b.result_pos) << where;
+  EXPECT_EQ(a.num_params, b.num_params) << where;
+}
+
+TEST(Specialize, AReusedScratchGivesTheTapeAFreshOneGives) {
+  // specialize_tape leaves its per-position scratch clean for the next call
+  // (clearing what it set) and remembers resolved chains per call only: one
+  // scratch over tapes of different lengths, random choices and a call that
+  // throws in between builds the same tapes as a fresh scratch per call.
+  const ir::Module big = spheres(40), small = spheres(3);
+  auto big_field = tape_field(big, big.scenes[0]), small_field = tape_field(small, small.scenes[0]);
+  const Tape* tapes[] = {&big_field->scene().all, &small_field->scene().all};
+  const std::size_t roots[] = {kAllField, kAllMaterial, kAllSurface};
+  std::mt19937_64 rng(5);
+  TapeScratch reused;
+  for (int round = 0; round < 40; ++round) {
+    const Tape& tape = *tapes[round % 2];
+    std::vector<std::uint8_t> choices(tape.instrs.size(), kBoth);
+    std::size_t decided = 0;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      const ir::Op op = tape.instrs[i].op;
+      if ((op == ir::Op::Min || op == ir::Op::Max) && rng() % 3 != 0) {
+        choices[i] = rng() % 2 ? kOperand0 : kOperand1;
+        ++decided;
+      }
+    }
+    ASSERT_GT(decided, 0u);
+    if (round % 5 == 4) {  // a choice no min has, met after the root took its slot: refused
+      std::vector<std::uint8_t> bad(tape.instrs.size(), kBoth);
+      const std::uint32_t inner = tape.args[tape.result_pos[kAllField]][0];
+      ASSERT_EQ(tape.instrs[inner].op, ir::Op::Min);
+      bad[inner] = kOperand2;
+      EXPECT_THROW(specialize_tape(tape, bad, roots, reused), InternalError);
+    }
+    TapeScratch fresh;
+    std::vector<std::uint32_t> source_fresh, source_reused;
+    const Tape want = specialize_tape(tape, choices, roots, fresh, &source_fresh);
+    const Tape got = specialize_tape(tape, choices, roots, reused, &source_reused);
+    EXPECT_LT(want.instrs.size(), tape.instrs.size());
+    expect_same_tape(want, got, "round " + std::to_string(round));
+    EXPECT_EQ(source_fresh, source_reused) << round;
+    for (std::size_t i = 0; i < source_fresh.size(); ++i)
+      EXPECT_EQ(tape.instrs[source_fresh[i]].op, want.instrs[i].op) << round << " " << i;
   }
 }
 
