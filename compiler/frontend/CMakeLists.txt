@@ -6,7 +6,9 @@ csg_embed_files(csg_stdlib_files NAMESPACE csg_stdlib BASE ${PROJECT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/stdlib/operators.csg
     ${PROJECT_SOURCE_DIR}/stdlib/transforms.csg
     ${PROJECT_SOURCE_DIR}/stdlib/materials.csg
-    ${PROJECT_SOURCE_DIR}/stdlib/colour.csg)
+    ${PROJECT_SOURCE_DIR}/stdlib/colour.csg
+    ${PROJECT_SOURCE_DIR}/stdlib/repeat.csg
+    ${PROJECT_SOURCE_DIR}/stdlib/shapes2d.csg)
 
 add_library(csg_frontend STATIC
   source.cpp
