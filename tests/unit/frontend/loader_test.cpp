@@ -99,7 +99,7 @@ TEST_F(LoaderTest, ErrorsInImportedFilesNameThatFile) {
 
 TEST_F(LoaderTest, StdlibModules) {
   std::vector<std::string> names = stdlib_module_names();
-  EXPECT_EQ(names, (std::vector<std::string>{"colour", "materials", "operators", "primitives", "transforms"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"colour", "materials", "operators", "primitives", "repeat", "shapes2d", "transforms"}));
   auto p = load_program_text("m.csg", "import primitives;\nimport primitives;\nscene main = 1;\n", sources_, diags_);
   ASSERT_TRUE(p.has_value());
   EXPECT_FALSE(diags_.has_errors()) << errors();
@@ -114,7 +114,7 @@ TEST_F(LoaderTest, UnknownModuleListsTheAvailableOnes) {
   load_program_text("m.csg", "import primitivs;\n", sources_, diags_);
   ASSERT_EQ(kinds(), std::vector<DiagKind>{DiagKind::UnknownModule});
   EXPECT_EQ(diags_.diagnostics()[0].message,
-            "unknown module 'primitivs'; available modules: colour, materials, operators, primitives, transforms");
+            "unknown module 'primitivs'; available modules: colour, materials, operators, primitives, repeat, shapes2d, transforms");
 }
 
 TEST_F(LoaderTest, LoadExpression) {
