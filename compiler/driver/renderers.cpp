@@ -7,6 +7,7 @@
 #include "compiler/backend/glsl/glsl_backend.hpp"
 #include "compiler/ir/interpreter_field.hpp"
 #include "compiler/support/internal_error.hpp"
+#include "runtime/render/core/instance_walk.hpp"
 #include "runtime/render/gl/gl_context.hpp"
 #include "runtime/render/gl/gl_shader.hpp"
 #include "runtime/render/gl/glsl_render_logic.hpp"
@@ -45,6 +46,27 @@ render::ShaderUniformType uniform_type(glsl::UniformType t) {
 
 render::ShaderProgram shader_program(const SceneJob& sj) { return glsl_program(*sj.module, *sj.scene, glsl_options(sj)); }
 
+// A scene of instances' distinct shapes, each a Field in its own coordinates
+// (made by `make` from the job with the shape in place of the scene).
+struct ShapeFields {
+  std::vector<std::unique_ptr<render::Field>> owned;
+  std::vector<const render::Field*> fields;
+};
+template <class Make> ShapeFields shape_fields(const SceneJob& sj, Make make) {
+  ShapeFields out;
+  for (const ir::Function* shape : ir::scene_shapes(*sj.module, *sj.scene)) {
+    SceneJob one = sj;
+    one.scene = shape;
+    out.owned.push_back(make(one));
+    out.fields.push_back(out.owned.back().get());
+  }
+  return out;
+}
+
+std::unique_ptr<render::Field> interpreter_of(const SceneJob& sj) {
+  return ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+}
+
 }  // namespace
 
 render::ShaderProgram glsl_program(const ir::Module& module, const ir::Function& scene,
@@ -59,6 +81,13 @@ namespace {
 
 bool reference_available(const RendererOptions&, std::string*) { return true; }
 
+// For --stats: ", N instances of K shapes" where the renderer walks them.
+std::string instance_note(const SceneJob& sj, bool walked) {
+  if (!walked) return "";
+  return ", " + std::to_string(sj.scene->instances.size()) + " instances of " +
+         std::to_string(ir::scene_shapes(*sj.module, *sj.scene).size()) + " shapes";
+}
+
 
 std::optional<Frame> reference_frame(const SceneJob& sj, const RendererOptions& options, std::ostream&) {
   Frame f;
@@ -66,8 +95,11 @@ std::optional<Frame> reference_frame(const SceneJob& sj, const RendererOptions& 
   f.image = render_with_reference(sj, &st, options.threads);
   f.render_ms = st.seconds * 1000;
   f.capped_rays = st.capped_primary;
-  char line[256];
-  std::snprintf(line, sizeof line, "reference: %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
+  char line[320];
+  const std::string placed =
+      instance_note(sj, render::walks_instances(ir::describe_scene(*sj.module, *sj.scene)));
+  std::snprintf(line, sizeof line, "reference%s%s%s: %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
+                placed.empty() ? "" : " (", placed.empty() ? "" : placed.c_str() + 2, placed.empty() ? "" : ")",
                 st.seconds, static_cast<long long>(st.rays), static_cast<long long>(st.interval_evals),
                 static_cast<long long>(st.capped_rays));
   f.summary = line;
@@ -81,9 +113,24 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   cpu.float_boxes = options.cpu_float;
   cpu.refine = options.cpu_refine;
   std::unique_ptr<render::Field> field;
+  ShapeFields shapes;
   CpuFieldInfo eval;
+  const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
+  const bool walk = render::walks_instances(desc);
   try {
-    field = cpu_field(sj, options.cpu_eval, &eval, options.cpu_specialize.value_or(false));
+    if (walk) {  // each shape's Field by the same choice (the first one's is reported)
+      bool first = true;
+      shapes = shape_fields(sj, [&](const SceneJob& one) {
+        CpuFieldInfo info;
+        auto f = cpu_field(one, options.cpu_eval, &info, options.cpu_specialize.value_or(false));
+        if (first) eval = info;
+        else eval.build_ms += info.build_ms;
+        first = false;
+        return f;
+      });
+    } else {
+      field = cpu_field(sj, options.cpu_eval, &eval, options.cpu_specialize.value_or(false));
+    }
   } catch (const std::runtime_error& e) {  // --eval vm where this CPU cannot run it; no C++ compiler for the kernel
     err << "csgc: error: " << e.what() << "\n";
     return std::nullopt;
@@ -93,18 +140,18 @@ std::optional<Frame> cpu_frame(const SceneJob& sj, const RendererOptions& option
   cpu.specialize = options.cpu_specialize.value_or(eval.eval == CpuEval::Vm);
   Frame f;
   render::CpuStats st;
-  f.image = render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, cpu, &st);
+  f.image = walk ? render::render_cpu_instances(shapes.fields, desc, sj, cpu, &st) : render::render_cpu(*field, desc, sj, cpu, &st);
   f.render_ms = st.seconds * 1000;
   f.compile_ms = eval.build_ms;
   f.capped_rays = st.capped_primary;
   char line[400];
   std::snprintf(line, sizeof line,
                 "cpu (%s, %s boxes): %.3f s, %lld rays, %lld interval evaluations, %lld region evaluations (%lld culled), "
-                "%lld specializations, %lld capped rays, %lld refined hits",
+                "%lld specializations, %lld capped rays, %lld refined hits%s",
                 eval_name(eval.eval), cpu.float_boxes ? "float" : "double", st.seconds, static_cast<long long>(st.rays),
                 static_cast<long long>(st.interval_evals), static_cast<long long>(st.region_evals), static_cast<long long>(st.regions_culled),
                 static_cast<long long>(st.specializations), static_cast<long long>(st.capped_rays),
-                static_cast<long long>(st.refined_primary));
+                static_cast<long long>(st.refined_primary), instance_note(sj, walk).c_str());
   f.summary = line + kernel_build_note(eval);
   return f;
 }
@@ -124,10 +171,7 @@ std::optional<Frame> embree_frame(const SceneJob& sj, const RendererOptions& opt
   f.render_ms = st.seconds * 1000;
   f.capped_rays = st.capped_primary;
   char line[256];
-  const std::string placed = sj.scene->instances.empty()
-                                 ? ""
-                                 : ", " + std::to_string(sj.scene->instances.size()) + " instances of " +
-                                       std::to_string(ir::scene_shapes(*sj.module, *sj.scene).size()) + " shapes";
+  const std::string placed = instance_note(sj, !sj.scene->instances.empty());
   std::snprintf(line, sizeof line, "embree (%s%s): %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
                 eo.packets ? "8-ray packets" : "single rays", placed.c_str(), st.seconds, static_cast<long long>(st.rays),
                 static_cast<long long>(st.interval_evals), static_cast<long long>(st.capped_rays));
@@ -173,8 +217,11 @@ image::Image render_with_reference(const SceneJob& sj, render::RenderStats* stat
     if (stats) *stats = render::RenderStats{};
     return {};
   }
-  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
-  return render::render_reference(*field, ir::describe_scene(*sj.module, *sj.scene), sj, stats, threads);
+  const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
+  if (render::walks_instances(desc))  // each distinct shape's Field, placed by the walk
+    return render::render_reference_instances(shape_fields(sj, interpreter_of).fields, desc, sj, stats, threads);
+  const auto field = interpreter_of(sj);
+  return render::render_reference(*field, desc, sj, stats, threads);
 }
 
 image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& options, render::CpuStats* stats,
@@ -183,8 +230,13 @@ image::Image render_with_cpu(const SceneJob& sj, const render::CpuOptions& optio
     if (stats) *stats = render::CpuStats{};
     return {};
   }
+  const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
+  if (render::walks_instances(desc)) {
+    const ShapeFields shapes = shape_fields(sj, [&](const SceneJob& one) { return cpu_field(one, eval); });
+    return render::render_cpu_instances(shapes.fields, desc, sj, options, stats);
+  }
   const auto field = cpu_field(sj, eval);
-  return render::render_cpu(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+  return render::render_cpu(*field, desc, sj, options, stats);
 }
 
 image::Image render_with_embree(const SceneJob& sj, const render::EmbreeOptions& options, render::EmbreeStats* stats) {
@@ -192,16 +244,10 @@ image::Image render_with_embree(const SceneJob& sj, const render::EmbreeOptions&
     if (stats) *stats = render::EmbreeStats{};
     return {};
   }
-  if (!sj.scene->instances.empty()) {  // each distinct shape's Field, placed by Embree's instances
-    std::vector<std::unique_ptr<render::Field>> owned;
-    std::vector<const render::Field*> shapes;
-    for (const ir::Function* shape : ir::scene_shapes(*sj.module, *sj.scene)) {
-      owned.push_back(ir::interpreter_field(*sj.module, *shape, sj.t, sj.params));
-      shapes.push_back(owned.back().get());
-    }
-    return render::render_embree_instances(shapes, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
-  }
-  const auto field = ir::interpreter_field(*sj.module, *sj.scene, sj.t, sj.params);
+  if (!sj.scene->instances.empty())  // each distinct shape's Field, placed by Embree's instances
+    return render::render_embree_instances(shape_fields(sj, interpreter_of).fields,
+                                           ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+  const auto field = interpreter_of(sj);
   return render::render_embree(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
 }
 

@@ -1,11 +1,13 @@
 // Placed instances (docs/language.md, "Placed instances"): examples/
 // instances.csg's scene `placed` gives, on every backend (embree through
-// Embree instances of one user geometry per shape, the others through the
-// flattened union), the image of `written`, the same shapes with their
-// transforms written in the field, within the suite's tolerances (64x64).
+// Embree instances of one user geometry per shape, reference and cpu -- in
+// each of its modes -- through the instance walk of render/core, glsl
+// through the flattened union), the image of `written`, the same shapes with
+// their transforms written in the field, within the suite's tolerances (64x64).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "compiler/driver/scene_bounds.hpp"
 #include "tests/conformance/backend.hpp"
@@ -54,6 +56,21 @@ TEST_P(Instances, PlacedIsTheSceneWrittenWithTransforms) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Instances, ::testing::ValuesIn(all_backends()), BackendName());
+INSTANTIATE_TEST_SUITE_P(CpuModes, Instances, ::testing::ValuesIn(cpu_modes()), BackendName());
+
+// The CPU backends walk the instances (their --stats line names them), so
+// the test above holds the walk, not the flattened union, to `written`.
+TEST(Instances, CpuBackendsWalkThePlacedInstances) {
+  for (const Backend* b : {&reference_backend(), &cpu_backend(), &embree_backend()}) {
+    test::CompiledScene s = test::compile_scene("examples/instances.csg", "placed");
+    ASSERT_NE(s.fn, nullptr);
+    driver::prove_instance_bounds(*s.comp, *s.fn, 0, {});
+    std::ostringstream err;
+    const auto frame = b->renderer->render(driver::scene_job(s.module(), *s.fn, 8, 8), b->options, err);
+    ASSERT_TRUE(frame.has_value()) << b->name << ": " << err.str();
+    EXPECT_NE(frame->summary.find("8 instances of 2 shapes"), std::string::npos) << b->name << ": " << frame->summary;
+  }
+}
 
 }  // namespace
 }  // namespace csg::conformance

@@ -3,7 +3,7 @@
 add_executable(render_test
   image_io_test.cpp compare_test.cpp
   scene_fixture.cpp analytic_test.cpp extremes_test.cpp render_effects_test.cpp
-  imgcompare_test.cpp camera_test.cpp)
+  imgcompare_test.cpp camera_test.cpp instance_bvh_test.cpp)
 target_link_libraries(render_test PRIVATE csg_render_reference csg_image csg_driver csg_ir_field GTest::gtest_main csg_defaults)
 
 # The csg-imgcompare tool's exit codes (tools/imgcompare).

@@ -63,6 +63,20 @@ std::unique_ptr<Field> PlacedField::clone() const {
   return std::unique_ptr<Field>(new PlacedField(shape_->clone(), placement_));
 }
 
+std::unique_ptr<Field> PlacedField::specialize(const Region& region) const {
+  const ID w[3] = {ID::of(region.lo[0], region.hi[0]), ID::of(region.lo[1], region.hi[1]),
+                   ID::of(region.lo[2], region.hi[2])};
+  const ID d[3] = {w[0] - ID::point(placement_.translation[0]), w[1] - ID::point(placement_.translation[1]),
+                   w[2] - ID::point(placement_.translation[2])};
+  Region local;
+  for (int i = 0; i < 3; ++i) {
+    const ID q = local_box_axis(placement_, d, i);
+    local.lo[i] = q.lo;
+    local.hi[i] = q.hi;
+  }
+  return std::unique_ptr<Field>(new PlacedField(shape_->specialize(local), placement_));
+}
+
 void PlacedField::set_inputs(double t, std::span<const double> params) { shape_->set_inputs(t, params); }
 
 template <class T> PointBatch<T> PlacedField::to_local(PointBatch<T> p) {

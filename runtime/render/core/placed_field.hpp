@@ -3,7 +3,8 @@
 // placed instance in world coordinates, scale * f(R^T (p - translation) / scale),
 // with the instance's material where it gives one. Boxes go to the shape's
 // coordinates by interval arithmetic, so enclosures stay sound. Renderers
-// that walk a scene's instances (embree) evaluate and shade through it.
+// that walk a scene's instances (embree, reference, cpu) evaluate and shade
+// through it.
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -19,6 +20,12 @@ class PlacedField final : public Field {
   PlacedField(Field& shape, const Placement& placement);
 
   std::unique_ptr<Field> clone() const override;  // owns a clone of the shape
+  // The shape specialized to the region's box in its own coordinates (the
+  // region's points, mapped there by interval arithmetic, all lie in it), placed.
+  std::unique_ptr<Field> specialize(const Region& region) const override;
+  // Another placement of the same shape: a walk over many instances keeps
+  // one PlacedField (and its scratch) per shape and moves it.
+  void set_placement(const Placement& placement) { placement_ = placement; }
   void set_inputs(double t, std::span<const double> params) override;
   void points(PointBatch<double> p, std::span<double> out) override;
   void points(PointBatch<float> p, std::span<float> out) override;

@@ -5,12 +5,16 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
+#include "runtime/render/core/instance_walk.hpp"
 #include "runtime/render/core/ray_clip.hpp"
 #include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
 #include "runtime/render/core/work_threads.hpp"
+#include "runtime/render/cpu/instance_tiles.hpp"
 #include "runtime/render/cpu/packet_caster.hpp"
 #include "runtime/render/cpu/tile_caster.hpp"
 
@@ -25,7 +29,9 @@ using cpu::TileRay;
 struct Shared {
   const RenderJob* job = nullptr;
   const SceneDesc* scene = nullptr;
-  const Field* field = nullptr;
+  const Field* field = nullptr;          // the scene's own (when no walk)
+  std::span<const Field* const> shapes;  // a scene of instances: one per shape
+  std::optional<InstanceBvh> bvh;        // set when the instances are walked
   const CpuOptions* options = nullptr;
   ShadingSetup setup;
   int tiles_x = 0, tiles_y = 0;
@@ -38,9 +44,14 @@ class Worker final : public SurfaceTracer {
  public:
   explicit Worker(const Shared& s)
       : s_(s),
-        field_(s.field->clone()),
         tiles_(*s.options, s.job->eps, s.job->max_steps, stats),
+        instance_tiles_(tiles_),
         packet_(s.options->float_boxes, s.options->refine) {
+    if (s.bvh) {
+      walk_.emplace(*s.bvh, *s.scene, s.shapes, s.job->t, s.setup.params);
+      return;
+    }
+    field_ = s.field->clone();
     field_->set_inputs(s.job->t, s.setup.params);
   }
 
@@ -48,6 +59,12 @@ class Worker final : public SurfaceTracer {
 
   std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
     ++stats.rays;
+    if (walk_) {
+      const InstanceHit h = walk_instances(ray, t_min, eps, false);
+      if (!h.hit) return std::nullopt;
+      if (h.capped) ++stats.capped_rays;
+      return surface_hit(walk_->field(h.instance), *s_.scene, s_.setup, ray, h.t);
+    }
     const std::optional<Span> span = clip_to_box(ray, s_.scene->bounds_lo, s_.scene->bounds_hi, t_min);
     if (!span) return std::nullopt;
     const LaneRay lane{ray, span->t0, span->t1, s_.job->max_steps};
@@ -57,6 +74,12 @@ class Worker final : public SurfaceTracer {
     if (!r.hit) return std::nullopt;
     if (r.capped) ++stats.capped_rays;
     return surface_hit(*field_, *s_.scene, s_.setup, ray, r.t);
+  }
+
+  bool occluded(const Ray& ray, double eps) override {
+    if (!walk_) return SurfaceTracer::occluded(ray, eps);
+    ++stats.rays;
+    return walk_instances(ray, 0, eps, true).hit;
   }
 
   void tile(int tx, int ty, image::Image& img) {
@@ -75,17 +98,21 @@ class Worker final : public SurfaceTracer {
           r.t1 = span->t1;
         }
       }
-    tiles_.cast(*field_, rays_, w, h);
+    if (walk_) instance_tiles_.cast(*walk_, rays_, w, h, instance_of_);
+    else tiles_.cast(*field_, rays_, w, h);
     // The tile's hit records in one batch (the same records as one by one).
     hit_rays_.clear();
     hit_ts_.clear();
-    for (const TileRay& r : rays_)
-      if (r.hit) {
-        hit_rays_.push_back(r.ray);
-        hit_ts_.push_back(r.t);
+    hit_instances_.clear();
+    for (std::size_t k = 0; k < rays_.size(); ++k)
+      if (rays_[k].hit) {
+        hit_rays_.push_back(rays_[k].ray);
+        hit_ts_.push_back(rays_[k].t);
+        if (walk_) hit_instances_.push_back(instance_of_[k]);
       }
     hits_.resize(hit_rays_.size());
-    surface_hits(shading_field(), *s_.scene, s_.setup, hit_rays_, hit_ts_, hits_);
+    if (walk_) instance_hit_records();
+    else surface_hits(shading_field(), *s_.scene, s_.setup, hit_rays_, hit_ts_, hits_);
     std::size_t next_hit = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -105,6 +132,40 @@ class Worker final : public SurfaceTracer {
     std::optional<SurfaceHit> hit;
     if (record) hit = *record;
     write_pixel(img, index, hit, shade_pixel(*this, *s_.scene, *s_.job, s_.setup, r.ray, hit));
+  }
+
+  // Each instance the ray's span crosses, bisected as the scene's Field is
+  // (one ray in the packet caster).
+  InstanceHit walk_instances(const Ray& ray, double t_min, double eps, bool any) {
+    return walk_->cast(ray, t_min, any, [&](Field& f, double a, double b) {
+      const LaneRay lane{ray, a, b, s_.job->max_steps};
+      LaneResult r;
+      packet_.cast(f, {&lane, 1}, eps, {&r, 1});
+      stats.interval_evals += r.evals;
+      return BisectionResult{r.hit, r.t, r.capped, r.evals};
+    });
+  }
+
+  // The tile's hit records over instances: one batch per instance hit,
+  // through its PlacedField (the same records as one by one).
+  void instance_hit_records() {
+    by_instance_.resize(hit_rays_.size());
+    for (std::size_t i = 0; i < by_instance_.size(); ++i) by_instance_[i] = i;
+    std::sort(by_instance_.begin(), by_instance_.end(), [&](std::size_t a, std::size_t b) {
+      return hit_instances_[a] < hit_instances_[b] || (hit_instances_[a] == hit_instances_[b] && a < b);
+    });
+    for (std::size_t begin = 0, end = 0; begin < by_instance_.size(); begin = end) {
+      const std::uint32_t instance = hit_instances_[by_instance_[begin]];
+      run_rays_.clear();
+      run_ts_.clear();
+      for (end = begin; end < by_instance_.size() && hit_instances_[by_instance_[end]] == instance; ++end) {
+        run_rays_.push_back(hit_rays_[by_instance_[end]]);
+        run_ts_.push_back(hit_ts_[by_instance_[end]]);
+      }
+      run_hits_.resize(run_rays_.size());
+      surface_hits(walk_->field(instance), *s_.scene, s_.setup, run_rays_, run_ts_, run_hits_);
+      for (std::size_t i = begin; i < end; ++i) hits_[by_instance_[i]] = run_hits_[i - begin];
+    }
   }
 
   // The Field the tile's hit records read: with specialization on and enough
@@ -136,28 +197,27 @@ class Worker final : public SurfaceTracer {
   static constexpr std::size_t kSpecializeMinHits = 16;
 
   const Shared& s_;
-  std::unique_ptr<Field> field_;
+  std::unique_ptr<Field> field_;  // the scene's Field, or
+  std::optional<InstanceWalk> walk_;  // its instances
   std::unique_ptr<Field> shading_;
   cpu::TileCaster tiles_;
+  cpu::InstanceTiles instance_tiles_;
   cpu::PacketCaster packet_;
   std::vector<TileRay> rays_;
   std::vector<Ray> hit_rays_;
   std::vector<double> hit_ts_;
   std::vector<SurfaceHit> hits_;
+  std::vector<std::uint32_t> instance_of_, hit_instances_;  // a scene of instances: each ray's, each hit's
+  std::vector<std::size_t> by_instance_;
+  std::vector<Ray> run_rays_;
+  std::vector<double> run_ts_;
+  std::vector<SurfaceHit> run_hits_;
 };
 
-}  // namespace
-
-image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options,
-                        CpuStats* stats) {
-  const auto start = std::chrono::steady_clock::now();
-  if (stats) *stats = CpuStats{};
-  if (job.width < 1 || job.height < 1 || scene.materials.empty() || options.tile < 1) return {};
-
-  Shared s;
+image::Image render_shared(Shared& s, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options,
+                           CpuStats* stats, std::chrono::steady_clock::time_point start) {
   s.job = &job;
   s.scene = &scene;
-  s.field = &field;
   s.options = &options;
   s.setup = shading_setup(scene, job);
   s.tiles_x = (job.width + options.tile - 1) / options.tile;
@@ -175,6 +235,31 @@ image::Image render_cpu(const Field& field, const SceneDesc& scene, const Render
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;
+}
+
+}  // namespace
+
+image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options,
+                        CpuStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stats) *stats = CpuStats{};
+  if (job.width < 1 || job.height < 1 || scene.materials.empty() || options.tile < 1) return {};
+  Shared s;
+  s.field = &field;
+  return render_shared(s, scene, job, options, stats, start);
+}
+
+image::Image render_cpu_instances(std::span<const Field* const> shapes, const SceneDesc& scene, const RenderJob& job,
+                                  const CpuOptions& options, CpuStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stats) *stats = CpuStats{};
+  if (shapes.size() != scene.shapes.size() || !walks_instances(scene))
+    throw std::invalid_argument("render_cpu_instances: one Field per shape, and instances to walk");
+  if (job.width < 1 || job.height < 1 || scene.materials.empty() || options.tile < 1) return {};
+  Shared s;
+  s.shapes = shapes;
+  s.bvh.emplace(scene.instances);  // once per scene, shared by every thread
+  return render_shared(s, scene, job, options, stats, start);
 }
 
 }  // namespace csg::render

@@ -6,6 +6,7 @@
 // segment) rejects empty space for many rays at once, near to far, each ray
 // leaving at its first hit. The output does not depend on the thread count.
 #include <cstdint>
+#include <span>
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/core/field.hpp"
@@ -47,5 +48,13 @@ struct CpuStats : RayStats {
 // job.params may be empty or shorter (the scene's defaults fill the rest).
 image::Image render_cpu(const Field& field, const SceneDesc& scene, const RenderJob& job, const CpuOptions& options = {},
                         CpuStats* stats = nullptr);
+
+// A scene of placed instances (walks_instances(scene)), walked through the
+// scene's InstanceBvh: per tile the instances its frustum box meets
+// (cpu/instance_tiles.hpp), per secondary ray those its span crosses
+// (core/instance_walk.hpp). shapes[k] is shape k's Field in its own
+// coordinates. std::invalid_argument when the shapes do not match the scene.
+image::Image render_cpu_instances(std::span<const Field* const> shapes, const SceneDesc& scene, const RenderJob& job,
+                                  const CpuOptions& options = {}, CpuStats* stats = nullptr);
 
 }  // namespace csg::render

@@ -5,9 +5,12 @@
 #include <memory>
 #include <cmath>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "runtime/render/reference/ray_cast.hpp"
+#include "runtime/render/core/instance_walk.hpp"
 #include "runtime/render/core/pixel_record.hpp"
 #include "runtime/render/core/surface_shading.hpp"
 #include "runtime/render/core/work_threads.hpp"
@@ -20,7 +23,9 @@ namespace {
 struct Shared {
   const RenderJob* job = nullptr;
   const SceneDesc* scene = nullptr;
-  const Field* field = nullptr;
+  const Field* field = nullptr;               // the scene's own (when no walk)
+  std::span<const Field* const> shapes;       // a scene of instances: one per shape
+  std::optional<InstanceBvh> bvh;             // set when the instances are walked
   ShadingSetup setup;
 };
 
@@ -28,17 +33,32 @@ struct Shared {
 class Tracer final : public SurfaceTracer {
  public:
   explicit Tracer(const Shared& s)
-      : s_(s), field_(bound_clone(s)), caster_(*field_, s.scene->bounds_lo, s.scene->bounds_hi) {}
+      : s_(s), field_(bound_clone(s)) {
+    if (s.bvh) walk_.emplace(*s.bvh, *s.scene, s.shapes, s.job->t, s.setup.params);
+    else caster_.emplace(*field_, s.scene->bounds_lo, s.scene->bounds_hi);
+  }
 
   RenderStats stats;
 
   std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
-    CastResult r = caster_.cast(ray, {eps, s_.job->max_steps, t_min});
     ++stats.rays;
+    if (walk_) {
+      const InstanceHit h = walk_instances(ray, t_min, eps, false);
+      if (!h.hit) return std::nullopt;
+      if (h.capped) ++stats.capped_rays;
+      return surface_hit(walk_->field(h.instance), *s_.scene, s_.setup, ray, h.t);
+    }
+    CastResult r = caster_->cast(ray, {eps, s_.job->max_steps, t_min});
     stats.interval_evals += r.evals;
     if (!r.hit) return std::nullopt;
     if (r.hit->capped) ++stats.capped_rays;
     return surface_hit(*field_, *s_.scene, s_.setup, ray, r.hit->t);
+  }
+
+  bool occluded(const Ray& ray, double eps) override {
+    if (!walk_) return SurfaceTracer::occluded(ray, eps);
+    ++stats.rays;
+    return walk_instances(ray, 0, eps, true).hit;
   }
 
   // A whole primary pixel: transparency layers composited front to back.
@@ -51,7 +71,17 @@ class Tracer final : public SurfaceTracer {
   }
 
  private:
+  // Each instance the ray's span crosses, bisected as the scene's Field is.
+  InstanceHit walk_instances(const Ray& ray, double t_min, double eps, bool any) {
+    return walk_->cast(ray, t_min, any, [&](Field& f, double a, double b) {
+      const BisectionResult r = bisector_.run(f, ray, a, b, eps, s_.job->max_steps);
+      stats.interval_evals += r.evals;
+      return r;
+    });
+  }
+
   static std::unique_ptr<Field> bound_clone(const Shared& s) {
+    if (!s.field) return nullptr;
     std::unique_ptr<Field> f = s.field->clone();
     f->set_inputs(s.job->t, s.setup.params);
     return f;
@@ -59,21 +89,15 @@ class Tracer final : public SurfaceTracer {
 
   const Shared& s_;
   std::unique_ptr<Field> field_;
-  RayCaster caster_;
+  std::optional<RayCaster> caster_;   // the scene's Field, or
+  std::optional<InstanceWalk> walk_;  // its instances
+  SegmentBisector bisector_;
 };
 
-}  // namespace
-
-image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job, RenderStats* stats,
-                              unsigned threads) {
-  const auto start = std::chrono::steady_clock::now();
-  if (stats) *stats = RenderStats{};
-  if (job.width < 1 || job.height < 1 || scene.materials.empty()) return {};
-
-  Shared s;
+image::Image render_shared(Shared& s, const SceneDesc& scene, const RenderJob& job, RenderStats* stats,
+                           unsigned threads, std::chrono::steady_clock::time_point start) {
   s.job = &job;
   s.scene = &scene;
-  s.field = &field;
   s.setup = shading_setup(scene, job);
 
   image::Image img(job.width, job.height);
@@ -92,6 +116,31 @@ image::Image render_reference(const Field& field, const SceneDesc& scene, const 
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return img;
+}
+
+}  // namespace
+
+image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job, RenderStats* stats,
+                              unsigned threads) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stats) *stats = RenderStats{};
+  if (job.width < 1 || job.height < 1 || scene.materials.empty()) return {};
+  Shared s;
+  s.field = &field;
+  return render_shared(s, scene, job, stats, threads, start);
+}
+
+image::Image render_reference_instances(std::span<const Field* const> shapes, const SceneDesc& scene,
+                                        const RenderJob& job, RenderStats* stats, unsigned threads) {
+  const auto start = std::chrono::steady_clock::now();
+  if (stats) *stats = RenderStats{};
+  if (shapes.size() != scene.shapes.size() || !walks_instances(scene))
+    throw std::invalid_argument("render_reference_instances: one Field per shape, and instances to walk");
+  if (job.width < 1 || job.height < 1 || scene.materials.empty()) return {};
+  Shared s;
+  s.shapes = shapes;
+  s.bvh.emplace(scene.instances);  // once per scene, shared by every thread
+  return render_shared(s, scene, job, stats, threads, start);
 }
 
 }  // namespace csg::render

@@ -4,6 +4,7 @@
 // over rows, each with its own clone of the Field (the output does not depend
 // on the thread count).
 #include <cstdint>
+#include <span>
 
 #include "runtime/image/image.hpp"
 #include "runtime/render/core/field.hpp"
@@ -21,5 +22,12 @@ using RenderStats = RayStats;
 // threads = 0: std::thread::hardware_concurrency().
 image::Image render_reference(const Field& field, const SceneDesc& scene, const RenderJob& job,
                               RenderStats* stats = nullptr, unsigned threads = 0);
+
+// A scene of placed instances (walks_instances(scene)), walked through the
+// scene's InstanceBvh (instance_walk.hpp): shapes[k] is shape k's Field in its
+// own coordinates (SceneDesc::shapes). std::invalid_argument when the shapes
+// do not match the scene or it has no instances to walk.
+image::Image render_reference_instances(std::span<const Field* const> shapes, const SceneDesc& scene,
+                                        const RenderJob& job, RenderStats* stats = nullptr, unsigned threads = 0);
 
 }  // namespace csg::render
