@@ -7,8 +7,8 @@ per cell of a cubic grid, jittered inside it; tori randomly turned), written
 twice: as one field union (translate/rotate of transforms.csg) and as placed
 instances (place(...), docs/language.md). Each is rendered with
 `csgc render --stats` on each backend. The render's CPU time (the
-process's user CPU, /usr/bin/time, less that of `csgc compile --emit ir`
-on the same file: parsing, lowering and the optimizer), the wall seconds --stats reports and the compile CPU go
+process's user CPU, /usr/bin/time, less that of the same render at 1x1
+pixel: parsing, lowering, the optimizer, bounds), the wall seconds --stats reports and the compile CPU go
 to a CSV; gnuplot draws the render CPU (glsl: its wall time, the GPU's)
 against N (log-log) into a PNG.
 
@@ -84,10 +84,13 @@ def scene_text(objs, side, form):
     return "\n".join(lines) + "\n"
 
 
-def compile_cpu_of(csgc, path):
-    """User CPU seconds of `csgc compile --emit ir` (parse, lower, optimize): the compile part of a render."""
-    p = subprocess.run(["/usr/bin/time", "-f", "usercpu %U", csgc, "compile", path, "--emit", "ir", "-o", os.devnull],
-                       capture_output=True, text=True)
+def compile_cpu_of(csgc, path, backend):
+    """User CPU seconds of the same render at 1x1 pixel: parsing, lowering, the optimizer (which a backend that
+    walks instances skips on their flattened union), bounds and scene set-up, the compile part of a render."""
+    cmd = [csgc, "render", path, "-o", path + ".1x1.png", "--size", "1x1", "--backend", backend, "--threads", "1"]
+    if backend == "glsl":  # its figure is the render's wall time; a 1x1 render would compile the whole shader
+        cmd = [csgc, "compile", path, "--emit", "ir", "-o", os.devnull]
+    p = subprocess.run(["/usr/bin/time", "-f", "usercpu %U"] + cmd, capture_output=True, text=True)
     return float(re.search(r"usercpu ([0-9.]+)", p.stderr).group(1))
 
 
@@ -157,8 +160,8 @@ def main():
     with open(csv, "w") as out:
         out.write("backend,form,N,render_cpu_s,render_s,user_cpu_s,compile_cpu_s,interval_evals\n")
         for backend in a.backends.split(","):
-            # Only embree walks instances; the others cast the same flattened union as the field form.
-            forms = [f for f in a.forms.split(",") if backend == "embree" or f == "field"]
+            # embree, reference and cpu walk instances; glsl casts the flattened union, the field form.
+            forms = [f for f in a.forms.split(",") if backend != "glsl" or f == "field"]
             for form in forms:
                 for n in sizes:
                     objs, side = objects(n, a.layout)
@@ -169,7 +172,7 @@ def main():
                     if seconds is None:
                         print(f"{backend} {form} N={n}: failed: {err}", file=sys.stderr)
                         break
-                    compile_cpu = compile_cpu_of(a.csgc, path)
+                    compile_cpu = compile_cpu_of(a.csgc, path, backend)
                     # CPU backends: the render's CPU (the process's, less compiling); glsl: its render wall time.
                     render_cpu = seconds if backend == "glsl" else max(cpu - compile_cpu, 0.0)
                     print(f"{backend} {form} N={n}: render {render_cpu:.3f} s (wall {seconds:.3f} s), "

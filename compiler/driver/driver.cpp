@@ -33,6 +33,7 @@ fe::ReadOptions read_options(const CompileOptions& options) {
 void optimize(Compilation& c, const CompileOptions& options) {
   passes::PipelineOptions po;
   po.dump_after_each = options.dump_after_each_pass;
+  po.skip_scenes_of_instances = !options.optimize_scenes_of_instances;
   passes::run_pipeline(*c.module, po);
 }
 

@@ -26,6 +26,10 @@ struct CompileOptions {
   std::string sandbox_dir;
   // Larger source files are refused ([file-too-large]).
   std::uintmax_t max_file_bytes = fe::kDefaultMaxSourceBytes;
+  // false: scenes of placed instances keep their flattened union as lowered
+  // (passes::PipelineOptions::skip_scenes_of_instances), for a renderer that
+  // walks the instances (Renderer::walks_instances).
+  bool optimize_scenes_of_instances = true;
 };
 
 struct Compilation {

@@ -155,6 +155,7 @@ std::optional<PreparedRender> prepare_render(const RenderRequest& a, std::ostrea
   PreparedRender p;
   CompileOptions options;
   options.sandbox_dir = a.sandbox;
+  options.optimize_scenes_of_instances = !(a.renders && renderer->walks_instances);
   p.compilation = compile_file(a.file, options);
   if (!p.compilation->ok()) {
     p.compilation->diags.print(err);

@@ -34,6 +34,10 @@ struct RenderRequest {
   std::string renderer = "glsl";  // a name in the registry
   std::string gl = "auto";        // the GL context of glsl: auto, osmesa or egl
   std::string sandbox;            // non-empty: every file read must resolve inside it
+  // false: only the scene preparation is used and the caller evaluates the
+  // scene's Field itself (mesh, --2d), so a scene of instances' flattened
+  // union is optimized even where the renderer walks the instances.
+  bool renders = true;
 };
 
 // "512x256" -> 512, 256 (1..16384 each).

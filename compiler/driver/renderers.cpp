@@ -273,14 +273,14 @@ image::Image render_with_glsl(const SceneJob& sj, render::GlRenderStats* stats, 
 
 const std::vector<Renderer>& renderers() {
   static const std::vector<Renderer> all{
-      {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame},
-      {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame},
+      {"glsl", "OpenGL, headless: see --gl", true, 0x1p-24, 0x1p-11, glsl_available, glsl_frame, false},
+      {"reference", "CPU, double precision", false, 0x1p-53, 0, reference_available, reference_frame, true},
       // Float traits: --precision float evaluates float boxes (sound intervals,
       // no trig error); double, the default, is tighter, within the same tolerances.
       {"cpu", "CPU: threads, 8-ray packets, region culling, float or double boxes (--precision)", true, 0x1p-24, 0,
-       reference_available, cpu_frame},
+       reference_available, cpu_frame, true},
       {"embree", "CPU, double precision: Embree user geometry, 8-ray packets", false, 0x1p-53, 0, reference_available,
-       embree_frame},
+       embree_frame, true},
   };
   return all;
 }

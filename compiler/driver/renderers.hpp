@@ -65,6 +65,10 @@ struct Renderer {
   // nullopt; a program the backend emitted that does not build is an
   // InternalError.
   std::optional<Frame> (*render)(const SceneJob& job, const RendererOptions& options, std::ostream& err);
+  // Whether it walks a scene's placed instances (and never evaluates the
+  // flattened union, which the driver then does not optimize; a scene with a
+  // point colour, which it casts as the union, is only slower for that).
+  bool walks_instances;
 };
 
 const std::vector<Renderer>& renderers();

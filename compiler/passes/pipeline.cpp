@@ -18,7 +18,8 @@ struct Runner {
 
   bool run(const char* name, PassFn pass) {
     bool changed = false;
-    for (ir::Function& fn : m.scenes) changed |= pass(fn);
+    for (ir::Function& fn : m.scenes)
+      if (!(opt.skip_scenes_of_instances && !fn.instances.empty())) changed |= pass(fn);
     for (ir::Function& fn : m.shapes) changed |= pass(fn);
     if (opt.verify_each) ir::verify_or_throw(m, std::string("after pass ") + name);
     if (opt.dump_after_each) {

@@ -49,6 +49,7 @@ int run_mesh(MeshArgs a) {
     return kUsageError;
   }
   a.request.renderer = "reference";  // only the scene preparation is used
+  a.request.renders = false;
   bool usage_error = false;  // an unknown --scene, as in render
   auto prepared = driver::prepare_render(a.request, std::cerr, &usage_error);
   if (!prepared) return usage_error ? kUsageError : kUserError;

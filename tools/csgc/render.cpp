@@ -34,6 +34,7 @@ int run_render_2d(const RenderCommandArgs& a) {
   }
   driver::RenderRequest request = a.render;
   request.renderer = "cpu";  // needs no GL context; the camera and effects do not apply
+  request.renders = false;     // the mask evaluates the scene's own Field
   bool usage_error = false;
   auto prepared = driver::prepare_render(request, std::cerr, &usage_error);
   if (!prepared) return usage_error ? kUsageError : kUserError;
