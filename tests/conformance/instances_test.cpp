@@ -21,19 +21,21 @@ constexpr int kMaxMismatch = 6;             // of 4096 pixels: the grazing edge 
 constexpr double kMaxDepthGap = 1e-3;       // scene units, on pixels both hit
 constexpr double kMinSameMaterial = 0.995;  // of the pixels both hit
 
-image::Image render(const Backend& b, const std::string& scene) {
+// along_rows: the camera looks down the rows, so that instances hide one
+// another (the nearest hit must win over every instance the ray crosses).
+image::Image render(const Backend& b, const std::string& scene, bool along_rows) {
   test::CompiledScene s = test::compile_scene("examples/instances.csg", scene);
   if (!s.fn) return {};
   driver::prove_instance_bounds(*s.comp, *s.fn, 0, {});
-  return b.render(driver::scene_job(s.module(), *s.fn, kSize, kSize)).img;
+  driver::SceneJob job = driver::scene_job(s.module(), *s.fn, kSize, kSize);
+  if (along_rows) job.camera = render::Camera{{5, 0.3, 0.6}, {0, 0, 0}, {0, 1, 0}, 30, 0};
+  return b.render(job).img;
 }
 
 class Instances : public ::testing::TestWithParam<const Backend*> {};
 
-TEST_P(Instances, PlacedIsTheSceneWrittenWithTransforms) {
-  const Backend& b = *GetParam();
-  require_available(b);
-  const image::Image placed = render(b, "placed"), written = render(b, "written");
+void expect_same_image(const Backend& b, bool along_rows) {
+  const image::Image placed = render(b, "placed", along_rows), written = render(b, "written", along_rows);
   ASSERT_EQ(placed.width, kSize);
   ASSERT_EQ(written.width, kSize);
   int mismatch = 0, both = 0, same_material = 0, hits = 0;
@@ -53,6 +55,16 @@ TEST_P(Instances, PlacedIsTheSceneWrittenWithTransforms) {
   EXPECT_GT(both, kSize * kSize / 20) << "the scene fills a fair part of the frame";
   EXPECT_LE(mismatch, kMaxMismatch) << b.name << ": " << mismatch << " pixels hit in one image only, of " << hits;
   EXPECT_GE(same_material, kMinSameMaterial * both) << b.name;
+}
+
+TEST_P(Instances, PlacedIsTheSceneWrittenWithTransforms) {
+  require_available(*GetParam());
+  expect_same_image(*GetParam(), false);
+}
+
+TEST_P(Instances, PlacedIsTheSceneWrittenWithTransformsSeenAlongTheRows) {
+  require_available(*GetParam());
+  expect_same_image(*GetParam(), true);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Instances, ::testing::ValuesIn(all_backends()), BackendName());

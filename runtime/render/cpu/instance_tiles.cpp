@@ -65,28 +65,42 @@ void InstanceTiles::cast(InstanceWalk& walk, std::vector<TileRay>& rays, int w, 
     return a.t0 < b.t0 || (a.t0 == b.t0 && a.instance < b.instance);
   });
   for (const Entry& e : order_) {
-    placed_rays_.assign(rays.size(), TileRay{});
-    bool live = false;
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-      TileRay& p = placed_rays_[k];
-      p.ray = rays[k].ray;
-      const std::optional<Span> s = span_in(rays[k], walk.bvh().box(e.instance), rays[k].hit ? rays[k].t : HUGE_VAL);
-      if (!s) continue;
-      p.in_bounds = live = true;
-      p.t0 = s->t0;
-      p.t1 = s->t1;
-    }
-    if (!live) continue;  // every ray's best hit lies before this box
-    tiles_->cast(walk.field(e.instance), placed_rays_, w, h);
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-      const TileRay& p = placed_rays_[k];
-      TileRay& r = rays[k];
-      if (!p.hit || (r.hit && !(p.t < r.t))) continue;
-      r.hit = r.done = true;
-      r.t = p.t;
-      r.capped = p.capped;
-      instance_of[k] = e.instance;
-    }
+    // The rays that cross the box before their best hit, and the rect of
+    // pixels around them: the tile caster runs on that rect alone.
+    spans_.assign(rays.size(), std::nullopt);
+    int x0 = w, x1 = -1, y0 = h, y1 = -1;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y * w + x);
+        spans_[k] = span_in(rays[k], walk.bvh().box(e.instance), rays[k].hit ? rays[k].t : HUGE_VAL);
+        if (!spans_[k]) continue;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    if (x1 < 0) continue;  // every ray's best hit lies before this box
+    const int rw = x1 - x0 + 1, rh = y1 - y0 + 1;
+    placed_rays_.assign(static_cast<std::size_t>(rw * rh), TileRay{});
+    for (int y = 0; y < rh; ++y)
+      for (int x = 0; x < rw; ++x) {
+        const std::size_t k = static_cast<std::size_t>((y0 + y) * w + x0 + x);
+        TileRay& p = placed_rays_[static_cast<std::size_t>(y * rw + x)];
+        p.ray = rays[k].ray;
+        if (!spans_[k]) continue;
+        p.in_bounds = true;
+        p.t0 = spans_[k]->t0;
+        p.t1 = spans_[k]->t1;
+      }
+    tiles_->cast(walk.field(e.instance), placed_rays_, rw, rh);
+    for (int y = 0; y < rh; ++y)
+      for (int x = 0; x < rw; ++x) {
+        const std::size_t k = static_cast<std::size_t>((y0 + y) * w + x0 + x);
+        const TileRay& p = placed_rays_[static_cast<std::size_t>(y * rw + x)];
+        TileRay& r = rays[k];
+        if (!p.hit || (r.hit && !(p.t < r.t))) continue;
+        r.hit = r.done = true;
+        r.t = p.t;
+        r.capped = p.capped;
+        instance_of[k] = e.instance;
+      }
   }
 }
 

@@ -5,11 +5,14 @@
 // first entry t into each, and each is cast by the TileCaster over the rays
 // that cross its box, through its PlacedField, every ray's span clipped to
 // that box and cut at its best hit so far (its packets and region culling
-// per instance). The nearest hit of each ray wins.
+// per instance), on the rect of pixels whose rays cross it. The nearest hit
+// of each ray wins.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "runtime/render/core/instance_walk.hpp"
+#include "runtime/render/core/ray_clip.hpp"
 #include "runtime/render/cpu/tile_caster.hpp"
 
 namespace csg::render::cpu {
@@ -30,7 +33,8 @@ class InstanceTiles {
   TileCaster* tiles_;
   std::vector<std::uint32_t> candidates_;
   std::vector<Entry> order_;
-  std::vector<TileRay> placed_rays_;  // the tile's rays over one instance's box
+  std::vector<std::optional<Span>> spans_;  // each ray's span in one instance's box
+  std::vector<TileRay> placed_rays_;          // the rect of rays that cross it
 };
 
 }  // namespace csg::render::cpu
