@@ -18,8 +18,10 @@ if(CSG_HAVE_TSAN AND NOT CSG_SANITIZE)
   set(csg_core_dir ${PROJECT_SOURCE_DIR}/runtime/render/core)
   add_executable(render_cpu_tsan tsan_render.cpp
     ${csg_cpu_dir}/packet_caster.cpp ${csg_cpu_dir}/leaf_refine.cpp ${csg_cpu_dir}/tile_caster.cpp ${csg_cpu_dir}/render_cpu.cpp
+    ${csg_cpu_dir}/instance_tiles.cpp
     ${csg_core_dir}/camera.cpp ${csg_core_dir}/shading.cpp ${csg_core_dir}/surface_shading.cpp
-    ${csg_core_dir}/ray_clip.cpp)
+    ${csg_core_dir}/ray_clip.cpp ${csg_core_dir}/instance_bvh.cpp ${csg_core_dir}/instance_walk.cpp
+    ${csg_core_dir}/placed_field.cpp)
   target_include_directories(render_cpu_tsan PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(render_cpu_tsan PRIVATE -fsanitize=thread -O1 -g)
   target_link_options(render_cpu_tsan PRIVATE -fsanitize=thread)
