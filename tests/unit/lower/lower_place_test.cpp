@@ -7,8 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include "compiler/ir/interpreter_field.hpp"
+#include "compiler/ir/printer.hpp"
+#include "compiler/passes/pipeline.hpp"
 #include "runtime/render/core/placed_field.hpp"
 #include "tests/unit/lower/lower_helpers.hpp"
 
@@ -42,6 +46,36 @@ TEST(LowerPlace, AUnionOfPlacesIsAnInstanceListOverDistinctShapes) {
     EXPECT_EQ(main.instances[i].material, -1) << "keeps the shape's materials";
   }
   EXPECT_TRUE(l.scene("mixed").instances.empty()) << "a union with a term that is not a place is a field";
+}
+
+// For a renderer that walks the instances the optimizer leaves a scene of
+// instances' flattened union as lowered, and still optimizes its shapes and
+// every other scene (each has work for it: x * 1, and x - x under a param).
+std::string text_of(const Lowered& l, const ir::Function& fn) {
+  std::ostringstream os;
+  ir::print_function(os, *l.module, fn);
+  return os.str();
+}
+
+TEST(LowerPlace, TheOptimizerCanSkipTheFlattenedUnion) {
+  const char* const text =
+      "param k = 1 in [0, 2];\n"
+      "fn ball() -> shape = shape { (x * 1)^2 + y^2 + z^2 - 0.09 + (x - x) * k };\n"
+      "scene main = union(place(ball(), at: vec3(i, 0, 0)) for i in 0..3);\n"
+      "scene plain = shape { (x * 1)^2 + y^2 + z^2 - 1 + (y - y) * k };\n";
+  Lowered lowered = lower_text(text), skipped = lower_text(text), optimized = lower_text(text);
+  ASSERT_TRUE(lowered.ok()) << describe(*lowered.checked);
+  passes::PipelineOptions skip;
+  skip.skip_scenes_of_instances = true;
+  passes::run_pipeline(*skipped.module, skip);
+  passes::run_pipeline(*optimized.module, {});
+  EXPECT_EQ(text_of(skipped, skipped.scene()), text_of(lowered, lowered.scene()));
+  EXPECT_NE(text_of(optimized, optimized.scene()), text_of(lowered, lowered.scene())) << "the union has work";
+  EXPECT_EQ(text_of(skipped, skipped.scene("plain")), text_of(optimized, optimized.scene("plain")));
+  EXPECT_NE(text_of(skipped, skipped.scene("plain")), text_of(lowered, lowered.scene("plain")));
+  ASSERT_EQ(skipped.module->shapes.size(), 1u);
+  EXPECT_EQ(text_of(skipped, skipped.module->shapes[0]), text_of(optimized, optimized.module->shapes[0]));
+  EXPECT_NE(text_of(skipped, skipped.module->shapes[0]), text_of(lowered, lowered.module->shapes[0]));
 }
 
 TEST(LowerPlace, TheFlattenedUnionIsTheMinOfThePlacedShapes) {
