@@ -69,27 +69,36 @@ void InstanceBvh::build(std::uint32_t index, std::uint32_t begin, std::uint32_t 
   build(left + 1, mid, end);
 }
 
-void InstanceBvh::ray_query(const Ray& ray, double t_min, double t_max, std::vector<Candidate>& out) const {
-  out.clear();
+// Every instance of a leaf whose path of node boxes all pass meets(box),
+// handed to take(instance) (which tests the instance's own box).
+template <class Meets, class Take> void InstanceBvh::walk(Meets meets, Take take) const {
   if (nodes_.empty()) return;
   std::uint32_t stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
-    const std::optional<Span> s = clip_to_box(ray, n.box.lo, n.box.hi, t_min);
-    if (!s || !(s->t0 <= t_max)) continue;
+    if (!meets(n.box)) continue;
     if (n.count == 0) {
       stack[top++] = n.first;
       stack[top++] = n.first + 1;
       continue;
     }
-    for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-      const Box& b = boxes_[order_[i]];
-      const std::optional<Span> c = clip_to_box(ray, b.lo, b.hi, t_min);
-      if (c && c->t0 <= t_max) out.push_back({order_[i], c->t0, std::min(c->t1, t_max)});
-    }
+    for (std::uint32_t i = n.first; i < n.first + n.count; ++i) take(order_[i]);
   }
+}
+
+void InstanceBvh::ray_query(const Ray& ray, double t_min, double t_max, std::vector<Candidate>& out) const {
+  out.clear();
+  const auto span = [&](const Box& b) {
+    std::optional<Span> s = clip_to_box(ray, b.lo, b.hi, t_min);
+    if (s && !(s->t0 <= t_max)) s.reset();
+    return s;
+  };
+  walk([&](const Box& b) { return span(b).has_value(); },
+       [&](std::uint32_t i) {
+         if (const std::optional<Span> c = span(boxes_[i])) out.push_back({i, c->t0, std::min(c->t1, t_max)});
+       });
   std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
     return a.t0 < b.t0 || (a.t0 == b.t0 && a.instance < b.instance);
   });
@@ -97,21 +106,10 @@ void InstanceBvh::ray_query(const Ray& ray, double t_min, double t_max, std::vec
 
 void InstanceBvh::box_query(const Box& box, std::vector<std::uint32_t>& out) const {
   out.clear();
-  if (nodes_.empty()) return;
-  std::uint32_t stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (!boxes_meet(n.box, box)) continue;
-    if (n.count == 0) {
-      stack[top++] = n.first;
-      stack[top++] = n.first + 1;
-      continue;
-    }
-    for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-      if (boxes_meet(boxes_[order_[i]], box)) out.push_back(order_[i]);
-  }
+  walk([&](const Box& b) { return boxes_meet(b, box); },
+       [&](std::uint32_t i) {
+         if (boxes_meet(boxes_[i], box)) out.push_back(i);
+       });
   std::sort(out.begin(), out.end());
 }
 

@@ -42,6 +42,7 @@ class InstanceBvh {
     std::uint32_t count = 0;  // leaf: > 0 boxes; inner: 0
   };
   void build(std::uint32_t index, std::uint32_t begin, std::uint32_t end);
+  template <class Meets, class Take> void walk(Meets meets, Take take) const;
 
   std::vector<Box> boxes_;             // by instance index
   std::vector<std::uint32_t> order_;   // instance indexes, leaves' runs
