@@ -171,7 +171,7 @@ std::optional<Frame> embree_frame(const SceneJob& sj, const RendererOptions& opt
   f.render_ms = st.seconds * 1000;
   f.capped_rays = st.capped_primary;
   char line[256];
-  const std::string placed = instance_note(sj, !sj.scene->instances.empty());
+  const std::string placed = instance_note(sj, render::walks_instances(ir::describe_scene(*sj.module, *sj.scene)));
   std::snprintf(line, sizeof line, "embree (%s%s): %.3f s, %lld rays, %lld interval evaluations, %lld capped rays",
                 eo.packets ? "8-ray packets" : "single rays", placed.c_str(), st.seconds, static_cast<long long>(st.rays),
                 static_cast<long long>(st.interval_evals), static_cast<long long>(st.capped_rays));
@@ -244,11 +244,13 @@ image::Image render_with_embree(const SceneJob& sj, const render::EmbreeOptions&
     if (stats) *stats = render::EmbreeStats{};
     return {};
   }
-  if (!sj.scene->instances.empty())  // each distinct shape's Field, placed by Embree's instances
-    return render::render_embree_instances(shape_fields(sj, interpreter_of).fields,
-                                           ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+  const render::SceneDesc desc = ir::describe_scene(*sj.module, *sj.scene);
+  // Each distinct shape's Field, placed by Embree's instances (a point colour
+  // is the flattened union's alone: PlacedField has none).
+  if (render::walks_instances(desc))
+    return render::render_embree_instances(shape_fields(sj, interpreter_of).fields, desc, sj, options, stats);
   const auto field = interpreter_of(sj);
-  return render::render_embree(*field, ir::describe_scene(*sj.module, *sj.scene), sj, options, stats);
+  return render::render_embree(*field, desc, sj, options, stats);
 }
 
 image::Image render_with_glsl(const SceneJob& sj, render::GlRenderStats* stats, const render::GlRenderOptions& options) {

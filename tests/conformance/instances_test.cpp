@@ -84,5 +84,29 @@ TEST(Instances, CpuBackendsWalkThePlacedInstances) {
   }
 }
 
+// A scene of instances with a point colour (its shapes carry none) is cast
+// as its flattened union by every CPU backend, embree included: an image
+// with hits, and no walk named.
+TEST(Instances, APointColourSceneOfInstancesIsCastAsItsUnion) {
+  const std::string text =
+      "import primitives; import colour;\n"
+      "let rainbow = material(color: hsv_to_rgb(vec3(0.5 + 0.4 * x, 0.7, 0.9)), specular: 0.5);\n"
+      "scene main = union(place(sphere(r: 0.4), at: vec3(i - 1, 0, 0), material: rainbow) for i in 0..3);\n";
+  for (const Backend* b : {&reference_backend(), &cpu_backend(), &embree_backend()}) {
+    test::CompiledScene s = test::compile_text_scene(text, "main");
+    ASSERT_NE(s.fn, nullptr);
+    ASSERT_FALSE(s.fn->instances.empty());
+    driver::prove_instance_bounds(*s.comp, *s.fn, 0, {});
+    std::ostringstream err;
+    const auto frame = b->renderer->render(driver::scene_job(s.module(), *s.fn, 16, 16), b->options, err);
+    ASSERT_TRUE(frame.has_value()) << b->name << ": " << err.str();
+    int hits = 0;
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i) hits += frame->image.hit(i, j);
+    EXPECT_GT(hits, 16) << b->name;
+    EXPECT_EQ(frame->summary.find("instances of"), std::string::npos) << b->name << ": " << frame->summary;
+  }
+}
+
 }  // namespace
 }  // namespace csg::conformance
