@@ -242,8 +242,9 @@ class Parser {
     if (k.kind == Tok::Newline) { next(); return; }
     if (is_word("param")) return param();
     if (is_word("material")) return material();
-    if (is_word("scene")) return scene();
-    fail(k, "expected 'param', 'material' or 'scene', got " + describe(k));
+    if (is_word("scene")) return scene(false);
+    if (is_word("shape")) return scene(true);
+    fail(k, "expected 'param', 'material', 'scene' or 'shape', got " + describe(k));
   }
 
   void param() {
@@ -298,15 +299,23 @@ class Parser {
     if (is_punct('}')) next();
   }
 
-  void scene() {
+  // A scene, or (shape) a shape that instances place: `shape "NAME" {`.
+  void scene(bool shape) {
     const Token& kw = next();
     Function fn;
     std::vector<Loc> locs;
+    in_shape_ = shape;
     try {
       const Token& name_tok = peek();
-      fn.name = ident("a scene name");
-      if (scene_names_.count(fn.name)) fail(name_tok, "duplicate scene '" + fn.name + "'");
-      if (is_word("bounds")) {
+      if (shape) {
+        if (peek().kind != Tok::String) fail(peek(), "expected a shape name string, got " + describe(peek()));
+        fn.name = next().text;
+        if (shape_names_.count(fn.name)) fail(name_tok, "duplicate shape '" + fn.name + "'");
+      } else {
+        fn.name = ident("a scene name");
+        if (scene_names_.count(fn.name)) fail(name_tok, "duplicate scene '" + fn.name + "'");
+      }
+      if (!shape && is_word("bounds")) {
         next();
         fn.bounds_declared = true;
         expect_punct('(');
@@ -322,7 +331,7 @@ class Parser {
       skip_block();
       return;
     }
-    scene_names_.insert(fn.name);
+    (shape ? shape_names_ : scene_names_).insert(fn.name);
     Body body;
     while (true) {
       const Token& k = peek();
@@ -349,9 +358,39 @@ class Parser {
     if (!body.field) error_at(kw.line, kw.col, "scene '" + fn.name + "' has no 'field' line");
     if (!body.material) error_at(kw.line, kw.col, "scene '" + fn.name + "' has no 'material' line");
     if (!body.surface) fn.surface = fn.field;  // optional: the field unless it says otherwise
-    m_.scenes.push_back(std::move(fn));
-    scene_locs_.push_back({kw.line, kw.col});
-    instr_locs_.push_back(std::move(locs));
+    (shape ? m_.shapes : m_.scenes).push_back(std::move(fn));
+    (shape ? shape_locs_ : scene_locs_).push_back({kw.line, kw.col});
+    (shape ? shape_instr_locs_ : instr_locs_).push_back(std::move(locs));
+  }
+
+  // `instance SHAPE at(x, y, z) rotate(r0, ..., r8) scale S material M`.
+  void instance_line(Function& fn) {
+    const Token& kw = next();
+    if (in_shape_) fail(kw, "an 'instance' line belongs in a scene, not a shape");
+    render::Placement pl;
+    const Token& at = peek();
+    const std::int64_t shape = integer("a shape index");
+    if (shape < 0 || shape > 0xffffffffLL) fail(at, "a shape index must be 0 or more");
+    pl.shape = static_cast<std::uint32_t>(shape);
+    const auto numbers = [&](const char* word, double* out, int n) {
+      expect_word(word);
+      expect_punct('(');
+      for (int i = 0; i < n; ++i) {
+        if (i) expect_punct(',');
+        out[i] = number();
+      }
+      expect_punct(')');
+    };
+    numbers("at", pl.translation, 3);
+    numbers("rotate", pl.rotation, 9);
+    expect_word("scale");
+    pl.scale = number();
+    expect_word("material");
+    const Token& mat = peek();
+    pl.material = integer("a material id or -1");
+    if (pl.material < -1) fail(mat, "an instance's material is an id or -1 (the shape's own)");
+    expect_eol();
+    fn.instances.push_back(pl);
   }
 
   void expect_eol_or_end() {
@@ -400,6 +439,7 @@ class Parser {
       (is_field ? fn.field : is_material ? fn.material : fn.surface) = v;
       return;
     }
+    if (is_word("instance")) return instance_line(fn);
     if (is_word("colour")) {
       next();
       if (fn.colour) fail(k, "duplicate 'colour' line");
@@ -493,6 +533,12 @@ class Parser {
         if (pr.instr && *pr.instr < instr_locs_[s].size()) at = instr_locs_[s][*pr.instr];
         break;
       }
+      for (std::size_t s = 0; s < m_.shapes.size() && !pr.scene.empty(); ++s) {
+        if (m_.shapes[s].name != pr.scene) continue;
+        at = shape_locs_[s];
+        if (pr.instr && *pr.instr < shape_instr_locs_[s].size()) at = shape_instr_locs_[s][*pr.instr];
+        break;
+      }
       error_at(at.line, at.col, pr.message);
     }
   }
@@ -503,6 +549,10 @@ class Parser {
   std::vector<ParseError> errors_;
   std::set<std::string> scene_names_;
   std::vector<Loc> scene_locs_;
+  std::set<std::string> shape_names_;
+  std::vector<Loc> shape_locs_;
+  std::vector<std::vector<Loc>> shape_instr_locs_;
+  bool in_shape_ = false;
   std::vector<std::vector<Loc>> instr_locs_;
 };
 

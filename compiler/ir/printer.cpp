@@ -58,14 +58,21 @@ void print_instr(std::ostream& os, const Module& m, const Instr& in, std::size_t
 
 }  // namespace
 
-void print_function(std::ostream& os, const Module& m, const Function& fn) {
-  os << "scene " << fn.name;
-  if (fn.bounds_declared) {
-    os << " bounds(";
-    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_lo[i]) << ", ";
-    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_hi[i]) << (i < 2 ? ", " : "");
-    os << ")";
+namespace {
+
+// A scene's instance lines (docs/ir.md): shape index, translation, the
+// row-major rotation, scale and material (-1: the shape's own).
+void print_instances(std::ostream& os, const Function& fn) {
+  for (const render::Placement& pl : fn.instances) {
+    os << "  instance " << pl.shape << " at(";
+    for (int i = 0; i < 3; ++i) os << (i ? ", " : "") << format_number(pl.translation[i]);
+    os << ") rotate(";
+    for (int i = 0; i < 9; ++i) os << (i ? ", " : "") << format_number(pl.rotation[i]);
+    os << ") scale " << format_number(pl.scale) << " material " << pl.material << '\n';
   }
+}
+
+void print_body(std::ostream& os, const Module& m, const Function& fn) {
   os << " {\n";
   for (std::size_t i = 0; i < fn.instrs.size(); ++i) print_instr(os, m, fn.instrs[i], i);
   os << "  field %" << fn.field << "\n  material %" << fn.material << "\n";
@@ -74,7 +81,21 @@ void print_function(std::ostream& os, const Module& m, const Function& fn) {
     const auto& c = *fn.colour;
     os << "  colour %" << c[0] << ", %" << c[1] << ", %" << c[2] << ", %" << c[3] << "\n";
   }
+  print_instances(os, fn);
   os << "}\n";
+}
+
+}  // namespace
+
+void print_function(std::ostream& os, const Module& m, const Function& fn) {
+  os << "scene " << fn.name;
+  if (fn.bounds_declared) {
+    os << " bounds(";
+    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_lo[i]) << ", ";
+    for (int i = 0; i < 3; ++i) os << format_number(fn.bounds_hi[i]) << (i < 2 ? ", " : "");
+    os << ")";
+  }
+  print_body(os, m, fn);
 }
 
 void print_module(std::ostream& os, const Module& m) {
@@ -94,6 +115,11 @@ void print_module(std::ostream& os, const Module& m) {
   for (const Function& fn : m.scenes) {
     os << '\n';
     print_function(os, m, fn);
+  }
+  for (const Function& fn : m.shapes) {  // the shapes that scenes' instances place, by index
+    os << "\nshape ";
+    print_string(os, fn.name);
+    print_body(os, m, fn);
   }
 }
 

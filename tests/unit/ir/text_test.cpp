@@ -43,6 +43,68 @@ TEST(Text, PrintsWhatItParses) {
   EXPECT_EQ(print_module(m), kSphere);
 }
 
+// A scene of placed instances: its instance lines and the shapes they
+// place (docs/ir.md), printed as parsed, every number bit for bit.
+const char* kPlaced = R"(csgir 1
+material 0 "default" color(0.8, 0.8, 0.8) specular 0.5 shininess 32 reflect 0 transparency 0
+
+scene main {
+  %0 = x
+  %1 = sqr %0
+  %2 = const 0
+  field %1
+  material %2
+  instance 0 at(1, -2.5, 0.1) rotate(0, -1, 0, 1, 0, 0, 0, 0, 1) scale 0.75 material -1
+  instance 0 at(0, 0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 1 material 0
+}
+
+shape "main.shape0" {
+  %0 = x
+  %1 = sqr %0
+  %2 = const 0
+  field %1
+  material %2
+}
+)";
+
+TEST(Text, InstancesAndShapesRoundTrip) {
+  const Module m = parse_ok(kPlaced);
+  ASSERT_EQ(m.scenes.size(), 1u);
+  ASSERT_EQ(m.shapes.size(), 1u);
+  EXPECT_EQ(m.shapes[0].name, "main.shape0");
+  ASSERT_EQ(m.scenes[0].instances.size(), 2u);
+  const render::Placement& pl = m.scenes[0].instances[0];
+  EXPECT_EQ(pl.shape, 0u);
+  EXPECT_EQ(pl.translation[1], -2.5);
+  EXPECT_EQ(pl.rotation[1], -1);
+  EXPECT_EQ(pl.scale, 0.75);
+  EXPECT_EQ(pl.material, -1);
+  EXPECT_EQ(m.scenes[0].instances[1].material, 0);
+  EXPECT_EQ(print_module(m), kPlaced);
+}
+
+TEST(Text, BadInstancesAreLocatedErrors) {
+  const std::string head = "csgir 1\nmaterial 0 \"default\" color(0.8, 0.8, 0.8) specular 0.5 shininess 32 "
+                           "reflect 0 transparency 0\nscene main {\n  %0 = x\n  field %0\n  material %0\n";
+  const std::string shape = "shape \"s\" {\n  %0 = x\n  field %0\n  material %0\n}\n";
+  const struct {
+    std::string text;
+    int line;
+  } cases[] = {
+      {head + "  instance 1 at(0, 0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 1 material -1\n}\n" + shape, 3},
+      {head + "  instance 0 at(0, 0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 0 material -1\n}\n" + shape, 3},
+      {head + "  instance 0 at(0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 1 material -1\n}\n" + shape, 7},
+      {head + "  instance 0 at(0, 0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 1 material -2\n}\n" + shape, 7},
+      {head + "}\nshape \"s\" {\n  %0 = x\n  field %0\n  material %0\n  instance 0 at(0, 0, 0) rotate(1, 0, 0, "
+              "0, 1, 0, 0, 0, 1) scale 1 material -1\n}\n", 12},
+  };
+  for (const auto& c : cases) {
+    const ParseResult r = parse_module(c.text);
+    ASSERT_FALSE(r.errors.empty()) << c.text;
+    EXPECT_EQ(r.errors[0].line, c.line) << r.errors[0].message << "\n" << c.text;
+  }
+}
+
 TEST(Text, NumbersRoundTripExactly) {
   for (double v : {0.1, -0.0, 0.0, 1e-310, 1.7976931348623157e308, -3.0, 1.0 / 3.0, 5e-324,
                    std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
@@ -150,7 +212,7 @@ TEST(Text, ErrorsHaveLineAndColumn) {
       {"!csgir 1\nparam p = 1 in [0 2]\n", 2, 19, "expected ','"},
       {"!csgir 1\nmaterial 1 \"x\" color(0, 0, 0) specular 0 shininess 0 reflect 0 transparency 0\n", 2, 10, "expected 0"},
       {"!csgir 1\nmaterial 0 \"x color(0, 0, 0)\n", 2, 12, "unterminated string"},
-      {"!csgir 1\nbogus\n", 2, 1, "expected 'param', 'material' or 'scene'"},
+      {"!csgir 1\nbogus\n", 2, 1, "expected 'param', 'material', 'scene' or 'shape'"},
       {"!csgir 1\nscene s bounds(1, -2, -2, 0, 2, 2) {\n  %0 = x\n  field %0\n  material %0\n}\n", 2, 1,
        "bounds: lo must be < hi on axis x"},
   };
