@@ -49,28 +49,26 @@ const char* kPlaced = R"(csgir 1
 material 0 "default" color(0.8, 0.8, 0.8) specular 0.5 shininess 32 reflect 0 transparency 0
 
 scene main {
-  %0 = x
-  %1 = sqr %0
-  %2 = const 0
-  field %1
-  material %2
+  %0 = y
+  field %0
+  material %0
   instance 0 at(1, -2.5, 0.1) rotate(0, -1, 0, 1, 0, 0, 0, 0, 1) scale 0.75 material -1
   instance 0 at(0, 0, 0) rotate(1, 0, 0, 0, 1, 0, 0, 0, 1) scale 1 material 0
 }
 
 shape "main.shape0" {
   %0 = x
-  %1 = sqr %0
-  %2 = const 0
-  field %1
-  material %2
+  field %0
+  material %0
 }
 )";
 
 TEST(Text, InstancesAndShapesRoundTrip) {
-  const Module m = parse_ok(kPlaced);
-  ASSERT_EQ(m.scenes.size(), 1u);
+  const Module placed = parse_ok(kPlaced);
+  EXPECT_EQ(print_module(placed), kPlaced);
+  const Module& m = placed;
   ASSERT_EQ(m.shapes.size(), 1u);
+  ASSERT_EQ(m.scenes.size(), 1u);
   EXPECT_EQ(m.shapes[0].name, "main.shape0");
   ASSERT_EQ(m.scenes[0].instances.size(), 2u);
   const render::Placement& pl = m.scenes[0].instances[0];
@@ -80,7 +78,6 @@ TEST(Text, InstancesAndShapesRoundTrip) {
   EXPECT_EQ(pl.scale, 0.75);
   EXPECT_EQ(pl.material, -1);
   EXPECT_EQ(m.scenes[0].instances[1].material, 0);
-  EXPECT_EQ(print_module(m), kPlaced);
 }
 
 TEST(Text, BadInstancesAreLocatedErrors) {
