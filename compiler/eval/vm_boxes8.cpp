@@ -210,7 +210,8 @@ void LaneChoices::of_box(std::size_t e, std::span<const std::uint32_t> at, std::
   const std::array<std::uint8_t, 2>* p = planes.data() + e / kLanes * length;
   const unsigned lane = e % kLanes;
   const auto choice = [&](std::size_t i) {
-    return static_cast<std::uint8_t>(((p[i][0] >> lane) & 1u) | (((p[i][1] >> lane) & 1u) << 1));
+    const unsigned low = p[i][0], high = p[i][1];
+    return static_cast<std::uint8_t>(((low >> lane) & 1u) | (((high >> lane) & 1u) << 1));
   };
   if (at.empty()) {
     for (std::size_t i = 0; i < length; ++i) out[i] = choice(i);

@@ -9,6 +9,7 @@
 // and secondary alike.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "runtime/render/core/ray_clip.hpp"
 #include "runtime/render/core/scene.hpp"
 #include "runtime/render/core/segment_bisection.hpp"
+#include "runtime/render/core/surface_shading.hpp"
 
 namespace csg::render {
 
@@ -74,5 +76,14 @@ class InstanceWalk {
   std::vector<std::unique_ptr<PlacedField>> placed_;  // one per shape, moved to the instance asked for
   std::vector<InstanceBvh::Candidate> candidates_;
 };
+
+// A walk's answer as the hit record of its instance's Field, or none; a
+// capped answer is counted in capped_rays (the renderers' trace).
+inline std::optional<SurfaceHit> walk_hit_record(InstanceWalk& walk, const InstanceHit& h, const ShadingSetup& setup,
+                                                 const Ray& ray, std::int64_t& capped_rays) {
+  if (!h.hit) return std::nullopt;
+  if (h.capped) ++capped_rays;
+  return surface_hit(walk.field(h.instance), walk.scene(), setup, ray, h.t);
+}
 
 }  // namespace csg::render

@@ -62,10 +62,7 @@ class Worker final : public SurfaceTracer {
   std::optional<SurfaceHit> trace(const Ray& ray, double t_min, double eps) override {
     if (walk_) {
       ++stats.rays;
-      const InstanceHit h = walk_instances(ray, t_min, eps, false);
-      if (!h.hit) return std::nullopt;
-      if (h.capped) ++stats.capped_rays;
-      return surface_hit(walk_->field(h.instance), *s_.scene, s_.setup, ray, h.t);
+      return walk_hit_record(*walk_, walk_instances(ray, t_min, eps, false), s_.setup, ray, stats.capped_rays);
     }
     const std::optional<double> t = first_hit(ray, t_min, eps);
     if (!t) return std::nullopt;

@@ -74,7 +74,7 @@ std::vector<Case> cases() {
       {"sardef_intersection", "sardef_intersection(A, B)",
        [](double fa, double fb, double) { return pw(fb, fa, 0.2); }, kInterA, kInterB, kJoint, 0},
       {"sardef_difference", "sardef_difference(A, B)", [](double fa, double fb, double) { return pw(-fb, fa, 0.2); },
-       P{1.5, 0, 0}, P{0, 0, 0}, kUnionA, 0},
+       P{1.5, 0, 0}, P{0, 0, 0}, kJoint, 0},
       {"blend_union", "blend_union(A, B)", [=](double fa, double fb, double) { return pw(fa, fb, rel(fa, fb)); },
        kUnionA, kUnionB, kJoint, 0},
       {"blend_union_scaled", "blend_union(A, B, a0: 0.3, a1: 2, a2: 0.5)",
