@@ -50,6 +50,7 @@ scene fold_n bounds(vec3(-5), vec3(10)) = repeat_n(x, vec3(1, 0, 0), vec3(5, 1, 
 scene fold_z bounds(vec3(-5), vec3(5)) = repeat_z(z, 0.7);
 scene fold_polar bounds(vec3(-5), vec3(5)) = polar(y, 6);
 scene bead bounds(vec3(-5), vec3(5)) = repeat_x(sphere(r: 0.1), 1);
+scene polar_cut bounds(vec3(-3), vec3(3)) = polar(sphere(r: 0.25, center: vec3(1, 0, 0)), 5);
 )";
 
 driver::Compilation& program() {
@@ -254,6 +255,38 @@ TEST(Shapes2d, ABoxOverSeveralPeriodsGivesTheWholeCell) {
     If vf[1];
     vm->boxes(render::BoxBatch<float>{{&fx, 1}, {&fy, 1}, {&fz, 1}}, vf);
     check("vm float", vf[0].lo, vf[0].hi);
+  }
+}
+
+// A small box across atan2's cut (the negative x half-plane), which is a
+// sector boundary for n = 5: the field there is the copies' gap, about 0.32
+// (|(cos 36deg, sin 36deg) - (1, 0)|^2 - 0.25^2). One angle for the whole
+// plane would give the whole sector, holding the bead: a false surface.
+TEST(Shapes2d, ABoxAcrossPolarsCutStaysInTheGap) {
+  const ir::Function* fn = scene("polar_cut");
+  if (!fn) return;
+  const std::vector<double> params = ir::default_params(*program().module);
+  using Id = ia::Interval<double>;
+  using If = ia::Interval<float>;
+  const Id bx = Id::of(-1.01, -0.99), by = Id::of(-0.01, 0.01), bz = Id::of(-0.01, 0.01);
+  const If fx = If::of(-1.01f, -0.99f), fy = If::of(-0.01f, 0.01f), fz = If::of(-0.01f, 0.01f);
+  auto vm = eval::tape_field(*program().module, *fn, 0, params);
+  Id vd[1];
+  vm->boxes(render::BoxBatch<double>{{&bx, 1}, {&by, 1}, {&bz, 1}}, vd);
+  If vf[1];
+  vm->boxes(render::BoxBatch<float>{{&fx, 1}, {&fy, 1}, {&fz, 1}}, vf);
+  const Id d = ir::BoxEvaluator<double>(*fn).eval(bx, by, bz, 0, params);
+  const If f = ir::BoxEvaluator<float>(*fn).eval(fx, fy, fz, If::of(0, 0), params);
+  const double los[] = {d.lo, f.lo, vd[0].lo, vf[0].lo}, his[] = {d.hi, f.hi, vd[0].hi, vf[0].hi};
+  ir::PointEvaluator<double> ev(*fn);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_GT(los[k], 0.2) << "evaluator " << k;
+    EXPECT_LT(his[k], 0.5) << "evaluator " << k;
+    for (double y : {-0.01, -0.003, 0.0, 0.004, 0.01}) {
+      const double v = ev.eval(-1, y, 0.005, 0, params).field;
+      EXPECT_LE(los[k], v);
+      EXPECT_GE(his[k], v);
+    }
   }
 }
 
