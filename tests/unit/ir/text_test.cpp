@@ -178,8 +178,10 @@ TEST(Text, RandomModulesRoundTrip) {
 TEST(Text, RandomModulesDrawEveryOp) {
   const auto drawn = [](const test::DagOptions& opt) {
     std::set<Op> seen;
-    for (std::uint32_t seed = 1; seed <= 300; ++seed)
-      for (const Instr& i : test::random_module(seed, opt).scenes[0].instrs) seen.insert(i.op);
+    for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+      const Module m = test::random_module(seed, opt);  // a named module: a range over a temporary's member dangles
+      for (const Instr& i : m.scenes[0].instrs) seen.insert(i.op);
+    }
     return seen;
   };
   const std::set<Op> all = drawn({.size = 30}), smooth = drawn({.size = 16, .booleans = false, .smooth_only = true});
